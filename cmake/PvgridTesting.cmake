@@ -1,0 +1,19 @@
+# pvgrid_add_qtest(NAME <name> SOURCES <files...> LIBS <targets...> [GUI] [LABELS <labels...>])
+# One QtTest executable per module, registered with CTest. GUI tests need an X display: the test
+# command runs the suite under xvfb-run; every other test runs with DISPLAY unset.
+function(pvgrid_add_qtest)
+  cmake_parse_arguments(ARG "GUI" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${ARG_NAME} ${ARG_SOURCES})
+  set_target_properties(${ARG_NAME} PROPERTIES AUTOMOC ON)
+  target_link_libraries(${ARG_NAME} PRIVATE Qt5::Test pvgrid_warnings pvgrid_test_support ${ARG_LIBS})
+  add_test(NAME ${ARG_NAME} COMMAND ${ARG_NAME})
+  set(_env "PVGRID_SOURCE_DIR=${PROJECT_SOURCE_DIR}" "PVGRID_BINARY_DIR=${PROJECT_BINARY_DIR}"
+           "PVGRID_REALDATA_DIR=${PVGRID_REALDATA_DIR}")
+  if(ARG_GUI)
+    list(APPEND ARG_LABELS gui)
+  else()
+    list(APPEND _env "QT_QPA_PLATFORM=offscreen")
+  endif()
+  set_tests_properties(${ARG_NAME} PROPERTIES ENVIRONMENT "${_env}" LABELS "${ARG_LABELS}"
+                                              TIMEOUT 600)
+endfunction()
