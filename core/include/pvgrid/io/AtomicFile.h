@@ -15,4 +15,9 @@ namespace pvgrid {
 void writeFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write,
                          bool binary = false);
 
+/// Like writeFileAtomically, for writers that need a file name instead of a stream (PCL):
+/// `write` is given the path of the temporary file to create.
+void writeFileAtomicallyByPath(const std::string& path,
+                               const std::function<void(const std::string& temporary_path)>& write);
+
 }  // namespace pvgrid

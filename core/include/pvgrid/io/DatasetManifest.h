@@ -5,12 +5,14 @@
 
 #include <string>
 
+#include "pvgrid/Progress.h"
 #include "pvgrid/dataset/Dataset.h"
 
 namespace pvgrid {
 
-/// Reads `dataset.json` (or the folder holding one) and every sweep file it names.
-Dataset readDatasetManifest(const std::string& path);
+/// Reads `dataset.json` (or the folder holding one) and every sweep file it names, reporting
+/// progress per sweep file and throwing Cancelled when `progress` asks to stop.
+Dataset readDatasetManifest(const std::string& path, Progress& progress = nullProgress());
 
 /// Writes a dataset into `folder`: dataset.json, one sweep CSV per stop (`stop_NN.csv`), and,
 /// when the dataset has one, the scene as `scene.json`. Stops must hold sweeps.

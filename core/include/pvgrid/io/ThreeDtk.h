@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include "pvgrid/Progress.h"
 #include "pvgrid/dataset/Dataset.h"
 
 namespace pvgrid {
@@ -30,10 +31,11 @@ Pose readThreeDtkPose(const std::string& path);
 Pose readThreeDtkFrames(const std::string& path);
 
 /// Reads a folder of scanNNN.3d (+ .pose, optional .frames) as a dataset: stops in scan order,
-/// U_k from consecutive .pose files, .frames as reference poses.
-Dataset readThreeDtkFolder(const std::string& folder);
+/// U_k from consecutive .pose files, .frames as reference poses. Reports progress per scan.
+Dataset readThreeDtkFolder(const std::string& folder, Progress& progress = nullProgress());
 
-/// The sensor model used for 3DTK scans (180 degrees, 0.5 degree steps, range 0.15-32 m).
+/// The sensor model used for 3DTK scans (180 degrees, 0.5 degree steps, range 0.18-32 m; 0.18 m
+/// found from the data, see docs/formats.md).
 SensorModel threeDtkSensor();
 
 }  // namespace pvgrid

@@ -1,0 +1,113 @@
+#include "pvgrid/io/AtomicFile.h"
+
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <system_error>
+
+#if defined(__unix__) || defined(__APPLE__)
+#include <fcntl.h>
+#include <unistd.h>
+#endif
+
+#include "pvgrid/Error.h"
+
+namespace pvgrid {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// A name for the temporary file beside `path`, unique within this process and across processes.
+fs::path temporaryPathFor(const fs::path& target) {
+  static std::atomic<unsigned> counter{0};
+#if defined(__unix__) || defined(__APPLE__)
+  const long pid = static_cast<long>(::getpid());
+#else
+  const long pid = 0;
+#endif
+  fs::path temp = target;
+  temp += ".tmp-" + std::to_string(pid) + "-" + std::to_string(counter++);
+  // Keep the extension at the end: PCL picks nothing by name, but people looking at it do.
+  temp += target.extension();
+  return temp;
+}
+
+void checkFolder(const std::string& path) {
+  const fs::path parent = fs::path(path).parent_path();
+  std::error_code ec;
+  if (!parent.empty() && !fs::is_directory(parent, ec)) {
+    throw FileError(path, "write", "folder '" + parent.string() + "' does not exist");
+  }
+  if (fs::is_directory(path, ec))
+    throw FileError(path, "write", "it is a folder");
+}
+
+/// Flushes the file's data to the disk, so that the rename never exposes an empty file.
+void syncFile(const fs::path& path) {
+#if defined(__unix__) || defined(__APPLE__)
+  const int fd = ::open(path.c_str(), O_RDONLY);
+  if (fd >= 0) {
+    (void)::fsync(fd);
+    ::close(fd);
+  }
+#else
+  (void)path;
+#endif
+}
+
+void removeQuietly(const fs::path& path) {
+  std::error_code ignored;
+  fs::remove(path, ignored);
+}
+
+void commit(const fs::path& temp, const std::string& path) {
+  syncFile(temp);
+  std::error_code ec;
+  fs::rename(temp, path, ec);
+  if (ec) {
+    removeQuietly(temp);
+    throw FileError(path, "write", "renaming the temporary file failed: " + ec.message());
+  }
+}
+
+}  // namespace
+
+void writeFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write,
+                         bool binary) {
+  checkFolder(path);
+  const fs::path temp = temporaryPathFor(path);
+  try {
+    std::ofstream out(temp, binary ? std::ios::binary | std::ios::trunc : std::ios::trunc);
+    if (!out)
+      throw FileError(path, "write", "cannot create '" + temp.string() + "'");
+    write(out);
+    out.flush();
+    if (!out)
+      throw FileError(path, "write", "writing failed (disk full?)");
+    out.close();
+    if (out.fail())
+      throw FileError(path, "write", "closing the file failed");
+  } catch (...) {
+    removeQuietly(temp);
+    throw;
+  }
+  commit(temp, path);
+}
+
+void writeFileAtomicallyByPath(const std::string& path,
+                               const std::function<void(const std::string&)>& write) {
+  checkFolder(path);
+  const fs::path temp = temporaryPathFor(path);
+  try {
+    write(temp.string());
+    std::error_code ec;
+    if (!fs::is_regular_file(temp, ec))
+      throw FileError(path, "write", "nothing was written");
+  } catch (...) {
+    removeQuietly(temp);
+    throw;
+  }
+  commit(temp, path);
+}
+
+}  // namespace pvgrid

@@ -1,0 +1,21 @@
+#include "IoTestMain.h"
+
+#include <QtTest>
+
+namespace pvgrid::test {
+
+std::vector<SuiteFactory>& ioSuites() {
+  static std::vector<SuiteFactory> suites;
+  return suites;
+}
+
+}  // namespace pvgrid::test
+
+int main(int argc, char** argv) {
+  int failures = 0;
+  for (const auto& make : pvgrid::test::ioSuites()) {
+    const std::unique_ptr<QObject> suite = make();
+    failures += QTest::qExec(suite.get(), argc, argv);
+  }
+  return failures == 0 ? 0 : 1;
+}

@@ -1,0 +1,66 @@
+#include <QtTest>
+
+#include <filesystem>
+#include <stdexcept>
+
+#include "IoTestMain.h"
+#include "IoTestSupport.h"
+#include "TestData.h"
+#include "pvgrid/io/AtomicFile.h"
+
+using namespace pvgrid;
+
+namespace {
+
+std::size_t fileCount(const std::string& folder) {
+  std::size_t n = 0;
+  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(folder))
+    ++n;
+  return n;
+}
+
+}  // namespace
+
+class TestAtomicFile : public QObject {
+  Q_OBJECT
+ private slots:
+  void replacesTheFile() {
+    const std::string dir = test::temporaryDirectory("atomic-replace");
+    test::writeText(dir + "/f.txt", "old");
+    writeFileAtomically(dir + "/f.txt", [](std::ostream& out) { out << "new"; });
+    QCOMPARE(test::readBytes(dir + "/f.txt"), std::string("new"));
+    QCOMPARE(fileCount(dir), std::size_t(1));
+  }
+  void failureKeepsTheOldFileAndLeavesNoTemporary() {
+    const std::string dir = test::temporaryDirectory("atomic-failure");
+    test::writeText(dir + "/f.txt", "old");
+    QVERIFY_EXCEPTION_THROWN(writeFileAtomically(dir + "/f.txt",
+                                                 [](std::ostream& out) {
+                                                   out << "half";
+                                                   throw std::runtime_error("writer failed");
+                                                 }),
+                             std::runtime_error);
+    QCOMPARE(test::readBytes(dir + "/f.txt"), std::string("old"));
+    QCOMPARE(fileCount(dir), std::size_t(1));
+  }
+  void missingFolderIsAFileError() {
+    const std::string dir = test::temporaryDirectory("atomic-missing");
+    QVERIFY_EXCEPTION_THROWN(
+        writeFileAtomically(dir + "/no/such/f.txt", [](std::ostream& out) { out << "x"; }),
+        FileError);
+    QVERIFY_EXCEPTION_THROWN(writeFileAtomically(dir, [](std::ostream& out) { out << "x"; }),
+                             FileError);
+  }
+  void byPathVariantRenamesWhatWasWritten() {
+    const std::string dir = test::temporaryDirectory("atomic-bypath");
+    writeFileAtomicallyByPath(dir + "/g.bin",
+                              [](const std::string& temp) { test::writeText(temp, "abc"); });
+    QCOMPARE(test::readBytes(dir + "/g.bin"), std::string("abc"));
+    QVERIFY_EXCEPTION_THROWN(writeFileAtomicallyByPath(dir + "/h.bin", [](const std::string&) {}),
+                             FileError);
+    QCOMPARE(fileCount(dir), std::size_t(1));
+  }
+};
+
+PVGRID_IO_SUITE(TestAtomicFile);
+#include "TestAtomicFile.moc"
