@@ -1,0 +1,166 @@
+/// \file CrispIntegrator.cpp
+/// Crisp (OctoMap-equivalent) integration: exactly insertPointCloud with default parameters,
+/// per beam origin. Phase 1 casts rays on worker threads into per-thread bit marks (miss/hit per
+/// cell); phase 2 ORs the marks and applies one update per touched cell, block by block, on the
+/// worker threads again. Both phases are independent of the split, so any thread count gives
+/// the same grid bit for bit.
+
+#include <algorithm>
+#include <cstdlib>
+#include <limits>
+
+#include "Dda.h"
+#include "NearFieldMarks.h"
+#include "Parallel.h"
+#include "SweepMarks.h"
+#include "pvgrid/map/VoxelGrid.h"
+#include "pvgrid/sweep/Cloud.h"
+
+namespace pvgrid {
+namespace {
+
+/// Traces one ray: cells near the sensor are marked in the dense near-field bitmap, the others
+/// are stored in `buffer` (the DDA loop makes no calls, so its doubles stay in registers) and
+/// then marked in the hashed blocks, looking a block up only when the ray enters it.
+long traceAndMark(const Eigen::Vector3f& origin, const Eigen::Vector3f& end, double resolution,
+                  double inv_resolution, std::vector<VoxelKey>& buffer,
+                  detail::NearFieldMarks& near, detail::SweepMarks& marks) {
+  VoxelKey a;
+  VoxelKey b;
+  if (!detail::keyOfChecked(origin, inv_resolution, a) ||
+      !detail::keyOfChecked(end, inv_resolution, b)) {
+    return -1;
+  }
+  // The DDA visits at most one cell per unit of Manhattan distance, plus the origin's cell.
+  const std::size_t bound = std::size_t(std::abs(long(b.x) - a.x)) +
+                            std::size_t(std::abs(long(b.y) - a.y)) +
+                            std::size_t(std::abs(long(b.z) - a.z)) + 1;
+  if (buffer.size() < bound)
+    buffer.resize(2 * bound);
+  VoxelKey* out = buffer.data();
+  const long visited = detail::traceFreeCells(origin, end, resolution, inv_resolution,
+                                              std::numeric_limits<double>::infinity(),
+                                              [&](const VoxelKey& key, bool) {
+                                                if (!near.mark(key))
+                                                  *out++ = key;
+                                              });
+  const long far = out - buffer.data();
+  BlockKey current{0, 0, 0};
+  std::uint64_t* words = nullptr;
+  for (long i = 0; i < far; ++i) {
+    const VoxelKey& key = buffer[i];
+    const BlockKey block = blockKeyOf(key);
+    if (words == nullptr || block != current) {
+      words = marks.at(block).miss.words;
+      current = block;
+    }
+    const int offset = cellOffsetInBlock(key);
+    words[offset >> 6] |= std::uint64_t(1) << (offset & 63);
+  }
+  return visited;
+}
+
+/// Casts beams [begin, end) of `cloud` into `marks`; returns ray steps and skipped beams.
+void castBeams(const Cloud& cloud, std::size_t begin, std::size_t end,
+               const OccupancyOptions& options, double inv_resolution, detail::NearFieldMarks& near,
+               detail::SweepMarks& marks, std::size_t& steps, std::size_t& skipped) {
+  const double resolution = options.resolution;
+  const double max_range = options.max_range;
+  double no_return_length = options.no_return_free_length;
+  if (max_range > 0.0)
+    no_return_length = std::min(no_return_length, max_range);
+  std::vector<VoxelKey> buffer(4096);
+  if (begin < end) {
+    VoxelKey center;
+    if (detail::keyOfChecked(cloud.origins[begin], inv_resolution, center))
+      near.center(center);
+  }
+  for (std::size_t i = begin; i < end; ++i) {
+    const Eigen::Vector3f& origin = cloud.origins[i];
+    const Eigen::Vector3f& point = cloud.points[i];
+    long visited = 0;
+    if (cloud.kinds[i] == BeamKind::Hit) {
+      if (max_range < 0.0 || detail::octomapNorm(point - origin) <= max_range) {
+        visited = traceAndMark(origin, point, resolution, inv_resolution, buffer, near, marks);
+        VoxelKey key;
+        if (detail::keyOfChecked(point, inv_resolution, key)) {
+          marks.at(blockKeyOf(key)).hit.set(cellOffsetInBlock(key));
+        }
+      } else {
+        const Eigen::Vector3f cut = detail::cutRay(origin, point, max_range);
+        visited = traceAndMark(origin, cut, resolution, inv_resolution, buffer, near, marks);
+      }
+    } else if (cloud.kinds[i] == BeamKind::NoReturn && no_return_length > 0.0) {
+      const Eigen::Vector3f cut = detail::cutRay(origin, point, no_return_length);
+      visited = traceAndMark(origin, cut, resolution, inv_resolution, buffer, near, marks);
+    }
+    if (visited < 0) {
+      ++skipped;
+    } else {
+      steps += static_cast<std::size_t>(visited);
+    }
+  }
+  near.flushInto(marks);
+}
+
+}  // namespace
+
+IntegrationStats VoxelGrid::integrateCrisp(const Cloud& cloud, int stop) {
+  IntegrationStats stats;
+  stats.stop = stop;
+  stats.beams = cloud.size();
+  const int threads = threadCount(cloud.size());
+  prepareMarks(threads, false);
+  std::vector<std::size_t> steps(threads, 0);
+  std::vector<std::size_t> skipped(threads, 0);
+  detail::runParallel(threads, [&](int t) {
+    std::size_t begin = 0;
+    std::size_t end = 0;
+    detail::shareOf(cloud.size(), threads, t, begin, end);
+    castBeams(cloud, begin, end, options_, inv_resolution_, scratch_->near[t], scratch_->marks[t],
+              steps[t], skipped[t]);
+  });
+  for (int t = 0; t < threads; ++t) {
+    stats.ray_steps += steps[t];
+    stats.skipped_beams += skipped[t];
+  }
+
+  detail::SweepMarks& all = gatherMarks(threads, stats);
+  std::vector<detail::MarkBlock>& marks = all.blocks();
+  std::vector<std::size_t> hit_cells(threads, 0);
+  std::vector<std::size_t> free_cells(threads, 0);
+  const float l_hit = l_hit_;
+  const float l_miss = l_miss_;
+  const float l_min = l_min_;
+  const float l_max = l_max_;
+  detail::runParallel(threads, [&](int t) {
+    std::size_t begin = 0;
+    std::size_t end = 0;
+    detail::shareOf(marks.size(), threads, t, begin, end);
+    for (std::size_t b = begin; b < end; ++b) {
+      detail::MarkBlock& mark = marks[b];
+      BlockMask touched = mark.miss;
+      touched.unite(mark.hit);
+      const int hits = mark.hit.count();
+      hit_cells[t] += hits;
+      free_cells[t] += touched.count() - hits;
+      const BlockMask& hit = mark.hit;
+      blocks_[mark.grid_index].update(touched, [&](int offset, float l) {
+        // OctoMap's updateNodeLogOdds: add, then clamp.
+        l += hit.test(offset) ? l_hit : l_miss;
+        if (l < l_min)
+          return l_min;
+        if (l > l_max)
+          return l_max;
+        return l;
+      });
+    }
+  });
+  for (int t = 0; t < threads; ++t) {
+    stats.hit_cells += hit_cells[t];
+    stats.free_cells += free_cells[t];
+  }
+  return stats;
+}
+
+}  // namespace pvgrid

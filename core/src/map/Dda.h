@@ -1,0 +1,131 @@
+#pragma once
+/// \file Dda.h
+/// Exact 3D-DDA (Amanatides & Woo) reproducing OctoMap 1.9.7's computeRayKeys cell for cell:
+/// the same float direction and length, the same double tMax/tDelta, the same tie-breaking and
+/// the same two stopping rules. Private to the map code.
+
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Core>
+
+#include "pvgrid/map/VoxelKey.h"
+
+namespace pvgrid::detail {
+
+/// The cell of `p`, false when outside the grid's index range or not finite.
+inline bool keyOfChecked(const Eigen::Vector3f& p, double inv_resolution, VoxelKey& key) {
+  return cellIndexChecked(p.x(), inv_resolution, key.x) &&
+         cellIndexChecked(p.y(), inv_resolution, key.y) &&
+         cellIndexChecked(p.z(), inv_resolution, key.z);
+}
+
+/// |v| as OctoMap's Vector3::norm(): the float sum of squares, square-rooted in double.
+inline double octomapNorm(const Eigen::Vector3f& v) {
+  const float sq = v.x() * v.x() + v.y() * v.y() + v.z() * v.z();
+  return std::sqrt(static_cast<double>(sq));
+}
+
+/// origin + normalized(end - origin) * length, with OctoMap's float arithmetic (the end of a ray
+/// cut at maxrange).
+inline Eigen::Vector3f cutRay(const Eigen::Vector3f& origin, const Eigen::Vector3f& end,
+                              double length) {
+  Eigen::Vector3f direction = end - origin;
+  const double norm = octomapNorm(direction);
+  if (norm > 0) {
+    const float n = static_cast<float>(norm);
+    direction.x() /= n;
+    direction.y() /= n;
+    direction.z() /= n;
+  }
+  const float l = static_cast<float>(length);
+  return Eigen::Vector3f(origin.x() + direction.x() * l, origin.y() + direction.y() * l,
+                         origin.z() + direction.z() * l);
+}
+
+/// Visits the free cells of the ray origin -> end: every cell the DDA passes, starting with the
+/// origin's cell, excluding the end point's cell (nothing when both are the same cell). Cells
+/// entered at a distance >= `stop_distance` from the origin are not visited (relaxed mode; pass
+/// +infinity for OctoMap's behaviour). visit(const VoxelKey& key, bool new_block) is called per
+/// cell; new_block is true when the cell's block differs from the previous cell's. Returns the
+/// number of visited cells, or -1 when an end is outside the grid (the ray is skipped).
+template <class Visit>
+inline long traceFreeCells(const Eigen::Vector3f& origin, const Eigen::Vector3f& end,
+                           double resolution, double inv_resolution, double stop_distance,
+                           Visit&& visit) {
+  VoxelKey key;
+  VoxelKey key_end;
+  if (!keyOfChecked(origin, inv_resolution, key) || !keyOfChecked(end, inv_resolution, key_end)) {
+    return -1;
+  }
+  if (key == key_end || !(stop_distance > 0.0))
+    return 0;
+  visit(key, true);
+  long visited = 1;
+
+  Eigen::Vector3f direction = end - origin;
+  const float length = static_cast<float>(octomapNorm(direction));
+  direction.x() /= length;
+  direction.y() /= length;
+  direction.z() /= length;
+
+  int step[3];
+  double t_max[3];
+  double t_delta[3];
+  for (int i = 0; i < 3; ++i) {
+    const float d = direction[i];
+    step[i] = d > 0.0f ? 1 : (d < 0.0f ? -1 : 0);
+    if (step[i] != 0) {
+      double border = cellCenterOf(key[i], resolution);
+      border += static_cast<float>(step[i] * resolution * 0.5);
+      t_max[i] = (border - static_cast<double>(origin[i])) / static_cast<double>(d);
+      t_delta[i] = resolution / std::fabs(static_cast<double>(d));
+    } else {
+      t_max[i] = std::numeric_limits<double>::max();
+      t_delta[i] = std::numeric_limits<double>::max();
+    }
+  }
+  // The loop keeps everything in scalars (arrays indexed by the axis force memory round trips).
+  // Tie-breaking is OctoMap's: x if strictly before y and z, else y if strictly before z, else
+  // z. (A branch-free axis choice measured twice as slow: consecutive rays of a scan make the
+  // choice predictable.)
+  const double length_d = length;
+  double tx = t_max[0], ty = t_max[1], tz = t_max[2];
+  const double dx = t_delta[0], dy = t_delta[1], dz = t_delta[2];
+  const int sx = step[0], sy = step[1], sz = step[2];
+  const int edge_x = sx > 0 ? 0 : kBlockEdge - 1;
+  const int edge_y = sy > 0 ? 0 : kBlockEdge - 1;
+  const int edge_z = sz > 0 ? 0 : kBlockEdge - 1;
+  constexpr int kLocal = kBlockEdge - 1;
+  for (;;) {
+    double t_entry;
+    bool new_block;
+    if (tx < ty && tx < tz) {
+      t_entry = tx;
+      key.x += sx;
+      tx += dx;
+      new_block = (key.x & kLocal) == edge_x;
+    } else if (!(tx < ty) && ty < tz) {
+      t_entry = ty;
+      key.y += sy;
+      ty += dy;
+      new_block = (key.y & kLocal) == edge_y;
+    } else {
+      t_entry = tz;
+      key.z += sz;
+      tz += dz;
+      new_block = (key.z & kLocal) == edge_z;
+    }
+    if (key == key_end)
+      break;
+    if (std::min(std::min(tx, ty), tz) > length_d)
+      break;
+    if (t_entry >= stop_distance)
+      break;
+    visit(key, new_block);
+    ++visited;
+  }
+  return visited;
+}
+
+}  // namespace pvgrid::detail

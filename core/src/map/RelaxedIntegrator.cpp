@@ -1,0 +1,193 @@
+/// \file RelaxedIntegrator.cpp
+/// Relaxed integration (method.md, "Relaxed mode"): the end point is N(p, sigma^2 I) with
+/// sigma^2 = sigma_range(r)^2 + sigma_pose^2; cell n receives w_n * l_hit, w_n being the mass of
+/// the Gaussian inside the cell (a product of erf differences per axis). Per sweep a cell keeps
+/// the largest w_n of any beam, so one beam per cell gives exactly crisp mode when sigma is much
+/// smaller than a cell. Misses stop free_stop_sigmas * sigma before the end point. A cell both
+/// crossed and hit with weight W receives W * l_hit + (1 - W) * l_miss (W = 1: hit wins).
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "Dda.h"
+#include "Parallel.h"
+#include "SweepMarks.h"
+#include "pvgrid/map/VoxelGrid.h"
+#include "pvgrid/sweep/Cloud.h"
+#include "pvgrid/sweep/SensorModel.h"
+
+namespace pvgrid {
+namespace {
+
+/// Hit weights below this are dropped (they would change L by less than 0.001 * l_hit).
+constexpr float kMinWeight = 1e-3f;
+/// Most cells per axis a hit is spread over (bounds the work of a very wide Gaussian).
+constexpr int kMaxSpreadCells = 64;
+
+struct MissMarker {
+  detail::SweepMarks& marks;
+  detail::MarkBlock* current = nullptr;
+  void operator()(const VoxelKey& key, bool new_block) {
+    if (new_block)
+      current = &marks.at(blockKeyOf(key));
+    current->miss.set(cellOffsetInBlock(key));
+  }
+};
+
+/// Per-axis Gaussian masses of the cells [first, first + count) around coordinate `mean`.
+int axisWeights(double mean, double sigma, double resolution, double inv_resolution, double radius,
+                std::int32_t& first, double* weights) {
+  first = cellIndexOf(mean - radius, inv_resolution);
+  const std::int32_t last = cellIndexOf(mean + radius, inv_resolution);
+  const int count = std::min(kMaxSpreadCells, static_cast<int>(last - first) + 1);
+  const double scale = 1.0 / (std::sqrt(2.0) * sigma);
+  double lower = std::erf((first * resolution - mean) * scale);
+  for (int i = 0; i < count; ++i) {
+    const double upper = std::erf(((first + i + 1) * resolution - mean) * scale);
+    weights[i] = 0.5 * (upper - lower);
+    lower = upper;
+  }
+  return count;
+}
+
+/// Spreads the hit at `point` into `marks`.
+void spreadHit(const Eigen::Vector3f& point, double sigma, const OccupancyOptions& options,
+               double inv_resolution, detail::SweepMarks& marks) {
+  const double resolution = options.resolution;
+  const double radius = options.spread_sigmas * sigma;
+  double w[3][kMaxSpreadCells];
+  std::int32_t first[3];
+  int count[3];
+  for (int a = 0; a < 3; ++a) {
+    count[a] = axisWeights(point[a], sigma, resolution, inv_resolution, radius, first[a], w[a]);
+  }
+  for (int k = 0; k < count[2]; ++k) {
+    for (int j = 0; j < count[1]; ++j) {
+      const double wzy = w[2][k] * w[1][j];
+      if (wzy < kMinWeight)
+        continue;
+      for (int i = 0; i < count[0]; ++i) {
+        const float weight = static_cast<float>(wzy * w[0][i]);
+        if (weight < kMinWeight)
+          continue;
+        const VoxelKey key{first[0] + i, first[1] + j, first[2] + k};
+        const std::uint32_t b = marks.indexOf(blockKeyOf(key));
+        const int offset = cellOffsetInBlock(key);
+        marks.blocks()[b].hit.set(offset);
+        float& stored = marks.weights(b).weight[offset];
+        stored = std::max(stored, weight);
+      }
+    }
+  }
+}
+
+void castBeamsRelaxed(const Cloud& cloud, std::size_t begin, std::size_t end,
+                      const OccupancyOptions& options, const SensorModel& sensor,
+                      double inv_resolution, detail::SweepMarks& marks, std::size_t& steps,
+                      std::size_t& skipped) {
+  constexpr double kNoStop = std::numeric_limits<double>::infinity();
+  const double resolution = options.resolution;
+  const double max_range = options.max_range;
+  double no_return_length = options.no_return_free_length;
+  if (max_range > 0.0)
+    no_return_length = std::min(no_return_length, max_range);
+  const double pose_var = options.sigma_pose * options.sigma_pose;
+  for (std::size_t i = begin; i < end; ++i) {
+    const Eigen::Vector3f& origin = cloud.origins[i];
+    const Eigen::Vector3f& point = cloud.points[i];
+    MissMarker marker{marks};
+    long visited = 0;
+    if (cloud.kinds[i] == BeamKind::Hit) {
+      const double range = detail::octomapNorm(point - origin);
+      if (max_range < 0.0 || range <= max_range) {
+        const double range_sigma = sensor.rangeSigma(range);
+        const double sigma = std::sqrt(range_sigma * range_sigma + pose_var);
+        const double stop = static_cast<float>(range) - options.free_stop_sigmas * sigma;
+        visited = detail::traceFreeCells(origin, point, resolution, inv_resolution, stop, marker);
+        VoxelKey key;
+        if (detail::keyOfChecked(point, inv_resolution, key) && sigma > 0.0) {
+          spreadHit(point, sigma, options, inv_resolution, marks);
+        }
+      } else {
+        const Eigen::Vector3f cut = detail::cutRay(origin, point, max_range);
+        visited = detail::traceFreeCells(origin, cut, resolution, inv_resolution, kNoStop, marker);
+      }
+    } else if (cloud.kinds[i] == BeamKind::NoReturn && no_return_length > 0.0) {
+      const Eigen::Vector3f cut = detail::cutRay(origin, point, no_return_length);
+      visited = detail::traceFreeCells(origin, cut, resolution, inv_resolution, kNoStop, marker);
+    }
+    if (visited < 0) {
+      ++skipped;
+    } else {
+      steps += static_cast<std::size_t>(visited);
+    }
+  }
+}
+
+}  // namespace
+
+IntegrationStats VoxelGrid::integrateRelaxed(const Cloud& cloud, int stop,
+                                             const SensorModel& sensor) {
+  IntegrationStats stats;
+  stats.stop = stop;
+  stats.beams = cloud.size();
+  const int threads = threadCount(cloud.size());
+  prepareMarks(threads, true);
+  std::vector<std::size_t> steps(threads, 0);
+  std::vector<std::size_t> skipped(threads, 0);
+  detail::runParallel(threads, [&](int t) {
+    std::size_t begin = 0;
+    std::size_t end = 0;
+    detail::shareOf(cloud.size(), threads, t, begin, end);
+    castBeamsRelaxed(cloud, begin, end, options_, sensor, inv_resolution_, scratch_->marks[t],
+                     steps[t], skipped[t]);
+  });
+  for (int t = 0; t < threads; ++t) {
+    stats.ray_steps += steps[t];
+    stats.skipped_beams += skipped[t];
+  }
+
+  detail::SweepMarks& all = gatherMarks(threads, stats);
+  std::vector<detail::MarkBlock>& marks = all.blocks();
+  std::vector<std::size_t> hit_cells(threads, 0);
+  std::vector<std::size_t> free_cells(threads, 0);
+  const float l_hit = l_hit_;
+  const float l_miss = l_miss_;
+  const float l_min = l_min_;
+  const float l_max = l_max_;
+  detail::runParallel(threads, [&](int t) {
+    std::size_t begin = 0;
+    std::size_t end = 0;
+    detail::shareOf(marks.size(), threads, t, begin, end);
+    for (std::size_t b = begin; b < end; ++b) {
+      detail::MarkBlock& mark = marks[b];
+      const float* weight = all.weights(static_cast<std::uint32_t>(b)).weight;
+      BlockMask touched = mark.miss;
+      touched.unite(mark.hit);
+      const int hits = mark.hit.count();
+      hit_cells[t] += hits;
+      free_cells[t] += touched.count() - hits;
+      const BlockMask& missed = mark.miss;
+      blocks_[mark.grid_index].update(touched, [&](int offset, float l) {
+        const float w = weight[offset];
+        float u = l_miss;
+        if (w > 0.0f)
+          u = missed.test(offset) ? w * l_hit + (1.0f - w) * l_miss : w * l_hit;
+        l += u;
+        if (l < l_min)
+          return l_min;
+        if (l > l_max)
+          return l_max;
+        return l;
+      });
+    }
+  });
+  for (int t = 0; t < threads; ++t) {
+    stats.hit_cells += hit_cells[t];
+    stats.free_cells += free_cells[t];
+  }
+  return stats;
+}
+
+}  // namespace pvgrid

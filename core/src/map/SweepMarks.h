@@ -1,0 +1,99 @@
+#pragma once
+/// \file SweepMarks.h
+/// Per-sweep, per-thread scratch of the integrators: for each touched block, the cells a ray
+/// crossed (miss) and the cells holding an end point (hit). Marking is a bit OR, so the union
+/// over threads does not depend on how beams were split: N threads give 1 thread's result bit
+/// for bit. Private to the map code.
+
+#include <cstdint>
+#include <vector>
+
+#include "BlockIndex.h"
+#include "pvgrid/map/Block.h"
+
+namespace pvgrid::detail {
+
+/// The marks of one block in one sweep.
+struct MarkBlock {
+  /// Block index.
+  BlockKey key;
+  /// Index of the grid block, filled when the sweep is applied.
+  std::uint32_t grid_index = 0;
+  /// Cells crossed by a ray (free-space candidates).
+  BlockMask miss;
+  /// Cells holding an end point.
+  BlockMask hit;
+};
+
+/// Relaxed mode's extra per-cell data: the largest hit weight w_n of any beam in this sweep.
+struct WeightBlock {
+  /// w_n per cell offset (0 where no hit was spread).
+  float weight[kBlockCells] = {};
+};
+
+/// The marks of one thread (or, after merging, of the whole sweep).
+class SweepMarks {
+ public:
+  /// The marks of block `key`, created empty when absent.
+  MarkBlock& at(const BlockKey& key) { return blocks_[indexOf(key)]; }
+  /// Index of block `key` in blocks(), created empty when absent.
+  std::uint32_t indexOf(const BlockKey& key) {
+    bool inserted = false;
+    const std::uint32_t i =
+        index_.findOrInsert(key, static_cast<std::uint32_t>(blocks_.size()), inserted);
+    if (inserted) {
+      blocks_.emplace_back();
+      blocks_.back().key = key;
+      if (with_weights_)
+        weights_.emplace_back();
+    }
+    return i;
+  }
+  /// The relaxed weights of block number `i` (only when made with weights).
+  WeightBlock& weights(std::uint32_t i) { return weights_[i]; }
+  /// All touched blocks.
+  std::vector<MarkBlock>& blocks() { return blocks_; }
+  /// Empties the marks for the next sweep; `with_weights` keeps relaxed weights per block.
+  void reset(bool with_weights) {
+    index_.clear();
+    blocks_.clear();
+    weights_.clear();
+    with_weights_ = with_weights;
+  }
+  /// ORs `other`'s marks (and takes the larger weights) into these.
+  void merge(SweepMarks& other) {
+    for (std::uint32_t j = 0; j < other.blocks_.size(); ++j) {
+      const MarkBlock& src = other.blocks_[j];
+      const std::uint32_t i = indexOf(src.key);
+      MarkBlock& dst = blocks_[i];
+      dst.miss.unite(src.miss);
+      dst.hit.unite(src.hit);
+      if (with_weights_) {
+        float* w = weights_[i].weight;
+        const float* v = other.weights_[j].weight;
+        for (int c = 0; c < kBlockCells; ++c)
+          w[c] = v[c] > w[c] ? v[c] : w[c];
+      }
+    }
+  }
+
+ private:
+  BlockIndex index_;
+  std::vector<MarkBlock> blocks_;
+  std::vector<WeightBlock> weights_;
+  bool with_weights_ = false;
+};
+
+class NearFieldMarks;
+
+/// Scratch kept by a VoxelGrid between sweeps (so buffers are reused).
+struct IntegrationScratch {
+  IntegrationScratch();
+  ~IntegrationScratch();
+  /// One SweepMarks per worker thread.
+  std::vector<SweepMarks> marks;
+  /// One near-field bitmap per worker thread (crisp mode).
+  std::vector<NearFieldMarks> near;
+};
+
+}  // namespace pvgrid::detail

@@ -1,0 +1,190 @@
+#include "pvgrid/map/VoxelGrid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <thread>
+
+#include "BlockIndex.h"
+#include "NearFieldMarks.h"
+#include "SweepMarks.h"
+#include "pvgrid/sweep/Cloud.h"
+#include "pvgrid/sweep/SensorModel.h"
+
+namespace pvgrid {
+
+detail::IntegrationScratch::IntegrationScratch() = default;
+detail::IntegrationScratch::~IntegrationScratch() = default;
+
+double CellBox::volumeCells() const {
+  if (isEmpty())
+    return 0.0;
+  return (double(max.x) - min.x + 1) * (double(max.y) - min.y + 1) * (double(max.z) - min.z + 1);
+}
+
+VoxelGrid::VoxelGrid(const OccupancyOptions& options)
+    : options_(options),
+      index_(std::make_unique<detail::BlockIndex>()),
+      scratch_(std::make_unique<detail::IntegrationScratch>()) {
+  options_.validate();
+  inv_resolution_ = 1.0 / options_.resolution;
+  l_hit_ = logOddsOf(options_.prob_hit);
+  l_miss_ = logOddsOf(options_.prob_miss);
+  l_min_ = logOddsOf(options_.clamp_min);
+  l_max_ = logOddsOf(options_.clamp_max);
+  occupied_log_odds_ = static_cast<float>(
+      options_.tau * std::log(options_.occupancy_threshold / (1.0 - options_.occupancy_threshold)));
+}
+
+VoxelGrid::~VoxelGrid() = default;
+VoxelGrid::VoxelGrid(VoxelGrid&&) noexcept = default;
+VoxelGrid& VoxelGrid::operator=(VoxelGrid&&) noexcept = default;
+
+IntegrationStats VoxelGrid::integrate(const Cloud& cloud_in_world, int stop) {
+  if (options_.mode == OccupancyMode::Relaxed) {
+    return integrateRelaxed(cloud_in_world, stop, SensorModel::hokuyoUtm30lx());
+  }
+  return integrateCrisp(cloud_in_world, stop);
+}
+
+IntegrationStats VoxelGrid::integrate(const Cloud& cloud_in_world, int stop,
+                                      const SensorModel& sensor) {
+  if (options_.mode == OccupancyMode::Relaxed) {
+    return integrateRelaxed(cloud_in_world, stop, sensor);
+  }
+  return integrateCrisp(cloud_in_world, stop);
+}
+
+int VoxelGrid::threadCount(std::size_t beams) const {
+  int threads = options_.threads;
+  if (threads <= 0)
+    threads = std::max(1u, std::thread::hardware_concurrency());
+  // Below a few thousand beams a thread costs more than it saves.
+  const std::size_t useful = beams / 2048 + 1;
+  return static_cast<int>(std::min<std::size_t>(threads, useful));
+}
+
+std::uint32_t VoxelGrid::findOrCreateBlock(const BlockKey& key) {
+  bool inserted = false;
+  const std::uint32_t i =
+      index_->findOrInsert(key, static_cast<std::uint32_t>(blocks_.size()), inserted);
+  if (inserted)
+    blocks_.emplace_back(key);
+  return i;
+}
+
+detail::SweepMarks& VoxelGrid::prepareMarks(int threads, bool with_weights) {
+  scratch_->marks.resize(static_cast<std::size_t>(threads));
+  if (!with_weights)
+    scratch_->near.resize(static_cast<std::size_t>(threads));
+  for (detail::SweepMarks& m : scratch_->marks)
+    m.reset(with_weights);
+  return scratch_->marks[0];
+}
+
+detail::SweepMarks& VoxelGrid::gatherMarks(int threads, IntegrationStats& stats) {
+  detail::SweepMarks& all = scratch_->marks[0];
+  for (int t = 1; t < threads; ++t)
+    all.merge(scratch_->marks[t]);
+  for (detail::MarkBlock& mark : all.blocks())
+    mark.grid_index = findOrCreateBlock(mark.key);
+  stats.touched_blocks = all.blocks().size();
+  ++sweep_count_;
+  return all;
+}
+
+VoxelKey VoxelGrid::keyOf(const Eigen::Vector3d& p) const {
+  return {cellIndexOf(p.x(), inv_resolution_), cellIndexOf(p.y(), inv_resolution_),
+          cellIndexOf(p.z(), inv_resolution_)};
+}
+
+Eigen::Vector3d VoxelGrid::centerOf(const VoxelKey& key) const {
+  const double r = options_.resolution;
+  return {cellCenterOf(key.x, r), cellCenterOf(key.y, r), cellCenterOf(key.z, r)};
+}
+
+const Block* VoxelGrid::findBlock(const BlockKey& key) const {
+  const std::uint32_t i = index_->find(key);
+  return i == detail::BlockIndex::kNone ? nullptr : &blocks_[i];
+}
+
+CellView VoxelGrid::cell(const VoxelKey& key) const {
+  const Block* block = findBlock(blockKeyOf(key));
+  const int offset = cellOffsetInBlock(key);
+  if (block == nullptr || !block->isObserved(offset))
+    return {};
+  return {true, block->logOdds(offset)};
+}
+
+double VoxelGrid::probability(const VoxelKey& key) const {
+  const CellView c = cell(key);
+  return c.observed ? probabilityOf(c.log_odds, options_.tau) : 0.5;
+}
+
+CellState VoxelGrid::state(const VoxelKey& key) const {
+  const CellView c = cell(key);
+  return c.observed ? stateOfLogOdds(c.log_odds) : CellState::Unknown;
+}
+
+void VoxelGrid::setLogOdds(const VoxelKey& key, float log_odds) {
+  const float value = std::min(l_max_, std::max(l_min_, log_odds));
+  Block& block = blocks_[findOrCreateBlock(blockKeyOf(key))];
+  BlockMask one;
+  one.set(cellOffsetInBlock(key));
+  block.update(one, [value](int, float) { return value; });
+}
+
+CellCounts VoxelGrid::counts() const {
+  CellCounts c;
+  const float limit = occupied_log_odds_;
+  for (const Block& block : blocks_) {
+    const float* v = block.values();
+    std::size_t occupied = 0;
+    for (int i = 0; i < block.observedCount(); ++i)
+      occupied += v[i] > limit ? 1 : 0;
+    c.occupied += occupied;
+    c.free += static_cast<std::size_t>(block.observedCount()) - occupied;
+  }
+  return c;
+}
+
+CellBox VoxelGrid::bounds() const {
+  CellBox box;
+  for (const Block& block : blocks_) {
+    block.forEachObserved([&](int offset, float) {
+      const VoxelKey k = cellKeyOf(block.key(), offset);
+      box.min = {std::min(box.min.x, k.x), std::min(box.min.y, k.y), std::min(box.min.z, k.z)};
+      box.max = {std::max(box.max.x, k.x), std::max(box.max.y, k.y), std::max(box.max.z, k.z)};
+    });
+  }
+  return box;
+}
+
+double VoxelGrid::unknownCountInBounds() const {
+  return bounds().volumeCells() - static_cast<double>(counts().observed());
+}
+
+std::vector<VoxelKey> VoxelGrid::cellsInProbabilityRange(double p_min, double p_max) const {
+  std::vector<VoxelKey> keys;
+  forEachCell([&](const VoxelKey& key, float l) {
+    const double p = probabilityOf(l, options_.tau);
+    if (p >= p_min && p <= p_max)
+      keys.push_back(key);
+  });
+  return keys;
+}
+
+std::size_t VoxelGrid::memoryBytes() const {
+  std::size_t bytes = sizeof(VoxelGrid) + index_->memoryBytes() +
+                      (blocks_.capacity() - blocks_.size()) * sizeof(Block);
+  for (const Block& block : blocks_)
+    bytes += block.memoryBytes();
+  return bytes;
+}
+
+void VoxelGrid::clear() {
+  blocks_.clear();
+  index_ = std::make_unique<detail::BlockIndex>();
+  sweep_count_ = 0;
+}
+
+}  // namespace pvgrid

@@ -1,0 +1,564 @@
+#include <QtTest>
+
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <set>
+#include <string>
+#include <vector>
+
+#ifdef PVGRID_HAVE_OCTOMAP
+#include <octomap/AbstractOcTree.h>
+#include <octomap/OcTree.h>
+#endif
+
+#include "TestData.h"
+#include "pvgrid/Error.h"
+#include "pvgrid/io/ThreeDtk.h"
+#include "pvgrid/map/MapFile.h"
+#include "pvgrid/map/OctomapFile.h"
+#include "pvgrid/map/VoxelGrid.h"
+#include "pvgrid/sweep/Cloud.h"
+
+using namespace pvgrid;
+namespace fs = std::filesystem;
+
+namespace {
+
+using Bytes = std::vector<unsigned char>;
+using KeySet = std::set<VoxelKey>;
+
+/// `count` rays from `origin` to points on a sphere of radius 2-3 m; every 17th a no-return.
+Cloud syntheticCloud(const Eigen::Vector3f& origin, int count, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  std::uniform_real_distribution<float> r(2.0f, 3.0f);
+  Cloud cloud;
+  for (int i = 0; i < count; ++i) {
+    Eigen::Vector3f d(u(rng), u(rng), 0.5f * u(rng));
+    d.normalize();
+    cloud.origins.push_back(origin);
+    cloud.points.push_back(origin + r(rng) * d);
+    cloud.kinds.push_back(i % 17 == 0 ? BeamKind::NoReturn : BeamKind::Hit);
+  }
+  return cloud;
+}
+
+/// A grid from three sweeps of a few hundred rays each.
+VoxelGrid syntheticGrid(const OccupancyOptions& options = {}) {
+  VoxelGrid grid(options);
+  grid.integrate(syntheticCloud({0.1f, 0.2f, 0.3f}, 400, 1), 0);
+  grid.integrate(syntheticCloud({0.4f, -0.3f, 0.2f}, 400, 2), 1);
+  grid.integrate(syntheticCloud({0.1f, 0.2f, 0.3f}, 300, 3), 2);
+  return grid;
+}
+
+/// Empty when equal, else the first difference.
+std::string gridDifference(const VoxelGrid& a, const VoxelGrid& b) {
+  const OccupancyOptions& x = a.options();
+  const OccupancyOptions& y = b.options();
+  if (x.resolution != y.resolution || x.mode != y.mode || x.prob_hit != y.prob_hit ||
+      x.prob_miss != y.prob_miss || x.clamp_min != y.clamp_min || x.clamp_max != y.clamp_max ||
+      x.occupancy_threshold != y.occupancy_threshold || x.tau != y.tau ||
+      x.max_range != y.max_range || x.no_return_free_length != y.no_return_free_length ||
+      x.sigma_pose != y.sigma_pose || x.spread_sigmas != y.spread_sigmas ||
+      x.free_stop_sigmas != y.free_stop_sigmas)
+    return "options differ";
+  if (a.sweepCount() != b.sweepCount())
+    return "sweep counts differ";
+  if (a.blockCount() != b.blockCount())
+    return "block counts differ";
+  for (std::size_t i = 0; i < a.blocks().size(); ++i) {
+    const Block& p = a.blocks()[i];
+    const Block& q = b.blocks()[i];  // same allocation order
+    if (p.key() != q.key())
+      return "block " + std::to_string(i) + " has another key";
+    if (std::memcmp(p.observed().words, q.observed().words, sizeof p.observed().words) != 0)
+      return "block " + std::to_string(i) + " has another observed mask";
+    if (std::memcmp(p.values(), q.values(), sizeof(float) * p.observedCount()) != 0)
+      return "block " + std::to_string(i) + " has other log-odds bits";
+  }
+  return {};
+}
+
+KeySet cellsInState(const VoxelGrid& grid, CellState state) {
+  KeySet keys;
+  grid.forEachCell([&](const VoxelKey& k, float l) {
+    if (grid.stateOfLogOdds(l) == state)
+      keys.insert(k);
+  });
+  return keys;
+}
+
+Bytes readBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return Bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+void writeBytes(const std::string& path, const Bytes& bytes) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+}
+
+/// An independent CRC-32 (bitwise, zlib's), to check the documented trailer.
+std::uint32_t crc32Of(const unsigned char* p, std::size_t n) {
+  std::uint32_t c = 0xFFFFFFFFu;
+  for (std::size_t i = 0; i < n; ++i) {
+    c ^= p[i];
+    for (int k = 0; k < 8; ++k)
+      c = (c & 1u) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+  }
+  return ~c;
+}
+
+/// Recomputes the trailing CRC-32 of a .pvg image after editing it.
+void fixChecksum(Bytes& bytes) {
+  const std::uint32_t crc = crc32Of(bytes.data(), bytes.size() - 4);
+  for (int i = 0; i < 4; ++i)
+    bytes[bytes.size() - 4 + i] = static_cast<unsigned char>(crc >> (8 * i));
+}
+
+/// The message of the ParseError loadMap throws for `path` (empty if none or another error).
+QString loadError(const std::string& path) {
+  try {
+    loadMap(path);
+  } catch (const ParseError& e) {
+    return QString::fromStdString(e.what());
+  } catch (const std::exception& e) {
+    return "not a ParseError: " + QString::fromStdString(e.what());
+  }
+  return {};
+}
+
+std::string tempDir(const char* name) {
+  return test::temporaryDirectory(name);
+}
+
+#ifdef PVGRID_HAVE_OCTOMAP
+/// Occupied and free cells of an OctoMap tree at full depth (pruned leaves expanded), as pvgrid
+/// keys.
+void octomapCells(const octomap::OcTree& tree, KeySet& occupied, KeySet& free) {
+  for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
+    const int edge = 1 << (16 - int(it.getDepth()));
+    const octomap::OcTreeKey k = it.getKey();
+    KeySet& target = tree.isNodeOccupied(*it) ? occupied : free;
+    for (int z = 0; z < edge; ++z)
+      for (int y = 0; y < edge; ++y)
+        for (int x = 0; x < edge; ++x)
+          target.insert({k[0] - edge / 2 - 32768 + x, k[1] - edge / 2 - 32768 + y,
+                         k[2] - edge / 2 - 32768 + z});
+  }
+}
+
+QString octomapError(const std::string& path, const OctomapReadOptions& options = {}) {
+  try {
+    readOctomap(path, options);
+  } catch (const ParseError& e) {
+    return QString::fromStdString(e.what());
+  } catch (const std::exception& e) {
+    return "not a ParseError: " + QString::fromStdString(e.what());
+  }
+  return {};
+}
+#endif
+
+}  // namespace
+
+class TestMapFiles : public QObject {
+  Q_OBJECT
+ private slots:
+  void pvgRoundTripIsBitExact() {
+    const VoxelGrid grid = syntheticGrid();
+    QVERIFY(grid.counts().occupied > 100);
+    QVERIFY(grid.counts().free > 1000);
+    const std::string path = tempDir("pvg-roundtrip") + "/map.pvg";
+    saveMap(grid, path);
+    const VoxelGrid loaded = loadMap(path);
+    QCOMPARE(QString::fromStdString(gridDifference(grid, loaded)), QString());
+    QCOMPARE(loaded.sweepCount(), 3);
+    std::size_t cells = 0;
+    grid.forEachCell([&](const VoxelKey& k, float l) {
+      const CellView c = loaded.cell(k);
+      QVERIFY(c.observed);
+      QVERIFY(std::memcmp(&c.log_odds, &l, sizeof l) == 0);
+      ++cells;
+    });
+    QCOMPARE(loaded.counts().observed(), cells);
+  }
+  void pvgKeepsRelaxedModeAndEveryOption() {
+    OccupancyOptions o;
+    o.resolution = 0.08;
+    o.mode = OccupancyMode::Relaxed;
+    o.prob_hit = 0.8;
+    o.prob_miss = 0.35;
+    o.clamp_min = 0.05;
+    o.clamp_max = 0.99;
+    o.occupancy_threshold = 0.6;
+    o.tau = 1.5;
+    o.max_range = 2.6;
+    o.no_return_free_length = 1.25;
+    o.sigma_pose = 0.02;
+    o.spread_sigmas = 2.5;
+    o.free_stop_sigmas = 1.5;
+    const VoxelGrid grid = syntheticGrid(o);
+    const std::string path = tempDir("pvg-relaxed") + "/relaxed.pvg";
+    saveMap(grid, path);
+    QCOMPARE(QString::fromStdString(gridDifference(grid, loadMap(path))), QString());
+  }
+  void pvgOfEmptyGridIsHeaderAndChecksum() {
+    const std::string path = tempDir("pvg-empty") + "/empty.pvg";
+    saveMap(VoxelGrid(), path);
+    const Bytes bytes = readBytes(path);
+    QCOMPARE(bytes.size(), std::size_t(140));
+    QCOMPARE(std::string(reinterpret_cast<const char*>(bytes.data()), 8),
+             std::string("PVGRID\0\0", 8));
+    QCOMPARE(loadMap(path).blockCount(), std::size_t(0));
+  }
+  void pvgLayoutIsAsDocumented() {
+    const VoxelGrid grid = syntheticGrid();
+    const std::string path = tempDir("pvg-layout") + "/map.pvg";
+    saveMap(grid, path);
+    const Bytes b = readBytes(path);
+    auto u64 = [&](std::size_t at) {
+      std::uint64_t v = 0;
+      for (int i = 0; i < 8; ++i)
+        v |= std::uint64_t(b[at + i]) << (8 * i);
+      return v;
+    };
+    QCOMPARE(b[8], static_cast<unsigned char>(1));  // version 1, little-endian
+    double resolution;
+    const std::uint64_t bits = u64(16);
+    std::memcpy(&resolution, &bits, 8);
+    QCOMPARE(resolution, 0.05);
+    QCOMPARE(u64(112), std::uint64_t(3));                  // sweeps
+    QCOMPARE(u64(120), std::uint64_t(grid.blockCount()));  // blocks
+    QCOMPARE(u64(128), std::uint64_t(b.size()));           // file bytes
+    std::uint64_t expected = 140;
+    for (const Block& block : grid.blocks())
+      expected += 76 + 4 * std::uint64_t(block.observedCount());
+    QCOMPARE(std::uint64_t(b.size()), expected);
+    std::uint32_t stored = 0;
+    for (int i = 0; i < 4; ++i)
+      stored |= std::uint32_t(b[b.size() - 4 + i]) << (8 * i);
+    QCOMPARE(stored, crc32Of(b.data(), b.size() - 4));
+    QCOMPARE(crc32Of(reinterpret_cast<const unsigned char*>("123456789"), 9), 0xCBF43926u);
+  }
+  void pvgRoundTripOfRealScanIsBitExact() {
+    const std::string scan = test::realDataPath("3dtk-nodding-laser/scan000.3d");
+    if (scan.empty() || !fs::exists(scan))
+      QSKIP("real data not available");
+    const Cloud cloud = readThreeDtkScan(scan, threeDtkSensor());
+    VoxelGrid grid;
+    grid.integrate(cloud, 0);
+    const std::string path = tempDir("pvg-real") + "/scan000.pvg";
+    QElapsedTimer timer;
+    timer.start();
+    saveMap(grid, path);
+    const qint64 save_ms = timer.restart();
+    const VoxelGrid loaded = loadMap(path);
+    const qint64 load_ms = timer.elapsed();
+    qInfo(
+        "real scan: %zu blocks, %zu cells, %.1f MB file, %.1f MB grid, save %lld ms, load %lld ms",
+        grid.blockCount(), grid.counts().observed(), fs::file_size(path) / 1e6,
+        grid.memoryBytes() / 1e6, static_cast<long long>(save_ms), static_cast<long long>(load_ms));
+    QCOMPARE(QString::fromStdString(gridDifference(grid, loaded)), QString());
+#ifdef PVGRID_HAVE_OCTOMAP
+    timer.restart();
+    writeOctomapOt(grid, path + ".ot");
+    const qint64 ot_write_ms = timer.restart();
+    const VoxelGrid from_ot = readOctomap(path + ".ot");
+    const qint64 ot_read_ms = timer.restart();
+    writeOctomapBt(grid, path + ".bt");
+    const qint64 bt_write_ms = timer.restart();
+    const VoxelGrid from_bt = readOctomap(path + ".bt");
+    const qint64 bt_read_ms = timer.elapsed();
+    qInfo(
+        "real scan: .ot %.1f MB write %lld ms read %lld ms; .bt %.2f MB write %lld ms read %lld ms",
+        fs::file_size(path + ".ot") / 1e6, static_cast<long long>(ot_write_ms),
+        static_cast<long long>(ot_read_ms), fs::file_size(path + ".bt") / 1e6,
+        static_cast<long long>(bt_write_ms), static_cast<long long>(bt_read_ms));
+    QCOMPARE(from_ot.counts().observed(), grid.counts().observed());
+    QVERIFY(cellsInState(from_ot, CellState::Occupied) == cellsInState(grid, CellState::Occupied));
+    QVERIFY(cellsInState(from_bt, CellState::Occupied) == cellsInState(grid, CellState::Occupied));
+    QVERIFY(cellsInState(from_bt, CellState::Free) == cellsInState(grid, CellState::Free));
+#endif
+  }
+
+  void flippedByteIsReportedAsChecksumMismatch() {
+    const std::string dir = tempDir("pvg-flip");
+    saveMap(syntheticGrid(), dir + "/map.pvg");
+    Bytes b = readBytes(dir + "/map.pvg");
+    b[b.size() / 2] ^= 0x10;
+    writeBytes(dir + "/flipped.pvg", b);
+    const QString message = loadError(dir + "/flipped.pvg");
+    QVERIFY2(message.contains("damaged: checksum mismatch"), qPrintable(message));
+    QVERIFY2(message.contains("flipped.pvg"), qPrintable(message));
+  }
+  void truncatedFileNamesByteAndBlock() {
+    const std::string dir = tempDir("pvg-truncated");
+    const VoxelGrid grid = syntheticGrid();
+    saveMap(grid, dir + "/map.pvg");
+    Bytes b = readBytes(dir + "/map.pvg");
+    // Cut inside the values of block 2: header + block 1 + block 2's fixed part + 3 values.
+    const std::size_t block1 = 76 + 4 * std::size_t(grid.blocks()[0].observedCount());
+    const std::size_t cut = 136 + block1 + 76 + 12;
+    const std::size_t missing = 4 * std::size_t(grid.blocks()[1].observedCount()) - 12;
+    b.resize(cut);
+    writeBytes(dir + "/cut.pvg", b);
+    const QString message = loadError(dir + "/cut.pvg");
+    const QString expected =
+        QString("expected %1 more bytes of block 2 of %2").arg(missing).arg(grid.blockCount());
+    QVERIFY2(message.contains(expected), qPrintable(message));
+    QVERIFY2(message.contains(QString("truncated at byte %1").arg(cut)), qPrintable(message));
+    b.resize(100);
+    writeBytes(dir + "/header.pvg", b);
+    QVERIFY(loadError(dir + "/header.pvg").contains("36 more bytes of the header"));
+  }
+  void wrongMagicIsNotAPvgridMap() {
+    const std::string path = tempDir("pvg-magic") + "/text.pvg";
+    writeBytes(path, Bytes{'G', 'I', 'F', '8', '9', 'a', 0, 1, 2, 3, 4, 5});
+    const QString message = loadError(path);
+    QVERIFY2(
+        message.contains("expected magic PVGRID, found \"GIF89a\\x00\\x01\": not a pvgrid map"),
+        qPrintable(message));
+  }
+  void futureVersionIsRefused() {
+    const std::string path = tempDir("pvg-version") + "/future.pvg";
+    saveMap(syntheticGrid(), path);
+    Bytes b = readBytes(path);
+    b[8] = 2;
+    writeBytes(path, b);
+    const QString message = loadError(path);
+    QVERIFY2(message.contains("unsupported .pvg version 2, this pvgrid reads 1"),
+             qPrintable(message));
+  }
+  void emptyFileIsRefused() {
+    const std::string path = tempDir("pvg-emptyfile") + "/empty.pvg";
+    writeBytes(path, {});
+    const QString message = loadError(path);
+    QVERIFY2(message.contains("an empty file: not a pvgrid map"), qPrintable(message));
+    QVERIFY(loadError(tempDir("pvg-missing") + "/none.pvg").contains("no such file"));
+  }
+  void absurdCountsWithValidChecksumAreRefused() {
+    const std::string path = tempDir("pvg-counts") + "/counts.pvg";
+    saveMap(syntheticGrid(), path);
+    Bytes b = readBytes(path);
+    for (int i = 0; i < 8; ++i)
+      b[120 + i] = 0xFF;  // 2^64 - 1 blocks
+    fixChecksum(b);
+    writeBytes(path, b);
+    QVERIFY(loadError(path).contains("a block count that fits"));
+    b = readBytes(path);
+    b[16 + 7] = 0x7F;  // resolution becomes huge
+    b[120 + 7] = 0;
+    fixChecksum(b);
+    writeBytes(path, b);
+    QVERIFY(!loadError(path).isEmpty());
+  }
+  void randomDamageNeverCrashes() {
+    const std::string dir = tempDir("pvg-fuzz");
+    VoxelGrid small;
+    small.integrate(syntheticCloud({0, 0, 0}, 60, 9), 0);
+    saveMap(small, dir + "/small.pvg");
+    const Bytes original = readBytes(dir + "/small.pvg");
+    std::mt19937 rng(42);
+    int refused = 0;
+    for (int round = 0; round < 300; ++round) {
+      Bytes b = original;
+      const int flips = 1 + int(rng() % 4);
+      for (int f = 0; f < flips; ++f)
+        b[rng() % b.size()] ^= static_cast<unsigned char>(1u << (rng() % 8));
+      if (round % 3 == 0)
+        b.resize(rng() % b.size());
+      else if (round % 3 == 1 && b.size() >= 8)
+        fixChecksum(b);  // reach the structural checks
+      writeBytes(dir + "/fuzz.pvg", b);
+      refused += loadError(dir + "/fuzz.pvg").isEmpty() ? 0 : 1;
+    }
+    QVERIFY(refused > 200);
+  }
+  void failedSaveLeavesOldMap() {
+    const std::string dir = tempDir("pvg-failed-save");
+    const std::string path = dir + "/map.pvg";
+    VoxelGrid old_grid;
+    old_grid.integrate(syntheticCloud({0, 0, 0}, 50, 5), 0);
+    saveMap(old_grid, path);
+    const Bytes before = readBytes(path);
+    const VoxelGrid bigger = syntheticGrid();
+    // The file size limit makes the write fail as a full disk would (even for root).
+    rlimit saved{};
+    getrlimit(RLIMIT_FSIZE, &saved);
+    rlimit limited = saved;
+    limited.rlim_cur = before.size() + 100;
+    const auto old_handler = std::signal(SIGXFSZ, SIG_IGN);
+    setrlimit(RLIMIT_FSIZE, &limited);
+    bool failed = false;
+    try {
+      saveMap(bigger, path);
+    } catch (const FileError&) {
+      failed = true;
+    }
+    setrlimit(RLIMIT_FSIZE, &saved);
+    std::signal(SIGXFSZ, old_handler);
+    QVERIFY(failed);
+    QVERIFY(readBytes(path) == before);
+    QCOMPARE(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1L);
+    // A target that is a folder.
+    fs::create_directory(dir + "/folder.pvg");
+    QVERIFY_EXCEPTION_THROWN(saveMap(bigger, dir + "/folder.pvg"), FileError);
+    QVERIFY(fs::is_directory(dir + "/folder.pvg"));
+    // A read-only folder (root writes anyway, so only checked for other users).
+    if (::geteuid() != 0) {
+      fs::permissions(dir, fs::perms::owner_read | fs::perms::owner_exec);
+      QVERIFY_EXCEPTION_THROWN(saveMap(bigger, path), FileError);
+      fs::permissions(dir, fs::perms::owner_all);
+      QVERIFY(readBytes(path) == before);
+    }
+    QCOMPARE(QString::fromStdString(gridDifference(old_grid, loadMap(path))), QString());
+  }
+
+#ifdef PVGRID_HAVE_OCTOMAP
+  void btWrittenByPvgridIsReadByLiboctomap() {
+    const VoxelGrid grid = syntheticGrid();
+    const std::string path = tempDir("bt-liboctomap") + "/map.bt";
+    writeOctomapBt(grid, path);
+    octomap::OcTree tree(0.1);
+    QVERIFY(tree.readBinary(path));
+    QCOMPARE(tree.getResolution(), 0.05);
+    KeySet occupied;
+    KeySet free;
+    octomapCells(tree, occupied, free);
+    QVERIFY(occupied == cellsInState(grid, CellState::Occupied));
+    QVERIFY(free == cellsInState(grid, CellState::Free));
+    // Same keys as OctoMap's own coordToKey for the cell centres.
+    grid.forEachCell([&](const VoxelKey& k, float) {
+      const Eigen::Vector3d c = grid.centerOf(k);
+      const octomap::OcTreeKey ok = tree.coordToKey(c.x(), c.y(), c.z());
+      QCOMPARE(int(ok[0]) - 32768, k.x);
+      QCOMPARE(int(ok[2]) - 32768, k.z);
+    });
+  }
+  void btReadBackByPvgridHasSameCells() {
+    const VoxelGrid grid = syntheticGrid();
+    const std::string path = tempDir("bt-pvgrid") + "/map.bt";
+    writeOctomapBt(grid, path);
+    const VoxelGrid back = readOctomap(path);
+    QCOMPARE(back.resolution(), 0.05);
+    QVERIFY(cellsInState(back, CellState::Occupied) == cellsInState(grid, CellState::Occupied));
+    QVERIFY(cellsInState(back, CellState::Free) == cellsInState(grid, CellState::Free));
+    QCOMPARE(back.cell(*cellsInState(grid, CellState::Occupied).begin()).log_odds,
+             logOddsOf(0.971));
+  }
+  void otRoundTripKeepsLogOdds() {
+    const VoxelGrid grid = syntheticGrid();
+    const std::string path = tempDir("ot") + "/map.ot";
+    writeOctomapOt(grid, path);
+    std::unique_ptr<octomap::AbstractOcTree> abstract(octomap::AbstractOcTree::read(path));
+    auto* tree = dynamic_cast<octomap::OcTree*>(abstract.get());
+    QVERIFY(tree != nullptr);
+    const VoxelGrid back = readOctomap(path);
+    QCOMPARE(back.counts().observed(), grid.counts().observed());
+    grid.forEachCell([&](const VoxelKey& k, float l) {
+      const octomap::OcTreeNode* node =
+          tree->search(octomap::OcTreeKey(k.x + 32768, k.y + 32768, k.z + 32768));
+      QVERIFY(node != nullptr);
+      QCOMPARE(node->getLogOdds(), l);
+      const CellView c = back.cell(k);
+      QVERIFY(c.observed && std::memcmp(&c.log_odds, &l, sizeof l) == 0);
+    });
+  }
+  void prunedOctomapLeavesExpandToCells() {
+    octomap::OcTree tree(0.1);
+    for (int z = 0; z < 16; ++z)
+      for (int y = 0; y < 16; ++y)
+        for (int x = 0; x < 16; ++x)
+          tree.updateNode(octomap::OcTreeKey(32768 + x, 32768 + y, 32768 + z), false);
+    tree.updateNode(octomap::OcTreeKey(32768 + 20, 32768, 32768), true);
+    const std::string dir = tempDir("bt-pruned");
+    QVERIFY(tree.writeBinary(dir + "/pruned.bt"));
+    QVERIFY(tree.getNumLeafNodes() < 10);  // the free cube is one pruned leaf
+    const VoxelGrid grid = readOctomap(dir + "/pruned.bt");
+    QCOMPARE(grid.counts().free, std::size_t(4096));
+    QCOMPARE(grid.counts().occupied, std::size_t(1));
+    QCOMPARE(grid.state(VoxelKey{20, 0, 0}), CellState::Occupied);
+    QCOMPARE(grid.state(VoxelKey{15, 15, 15}), CellState::Free);
+    QCOMPARE(grid.state(VoxelKey{16, 0, 0}), CellState::Unknown);
+    OctomapReadOptions limit;
+    limit.max_cells = 1000;
+    QVERIFY(octomapError(dir + "/pruned.bt", limit).contains("OctomapReadOptions::max_cells"));
+  }
+  void octomapToolsReadPvgridFiles() {
+    const QString convert = QStandardPaths::findExecutable("convert_octree");
+    if (convert.isEmpty())
+      QSKIP("convert_octree (Debian package octomap-tools) is not installed");
+    const VoxelGrid grid = syntheticGrid();
+    const std::string dir = tempDir("octomap-tools");
+    writeOctomapBt(grid, dir + "/pvgrid.bt");
+    QProcess process;
+    process.start(convert, {QString::fromStdString(dir + "/pvgrid.bt"),
+                            QString::fromStdString(dir + "/converted.ot")});
+    QVERIFY(process.waitForFinished(60000));
+    QCOMPARE(process.exitCode(), 0);
+    const VoxelGrid converted = readOctomap(dir + "/converted.ot");
+    QVERIFY(cellsInState(converted, CellState::Occupied) ==
+            cellsInState(grid, CellState::Occupied));
+    QVERIFY(cellsInState(converted, CellState::Free) == cellsInState(grid, CellState::Free));
+  }
+  void damagedOctomapFilesAreRefused() {
+    const std::string dir = tempDir("octomap-damaged");
+    writeBytes(dir + "/text.bt", Bytes{'h', 'e', 'l', 'l', 'o', '\n'});
+    QVERIFY2(octomapError(dir + "/text.bt")
+                 .contains("expected '# Octomap OcTree file' header (or '# Octomap OcTree "
+                           "binary file'), found 'hello': not an OctoMap file"),
+             qPrintable(octomapError(dir + "/text.bt")));
+    saveMap(syntheticGrid(), dir + "/map.pvg");
+    QVERIFY(octomapError(dir + "/map.pvg").contains("not an OctoMap file"));
+    VoxelGrid small;
+    small.integrate(syntheticCloud({0, 0, 0}, 60, 11), 0);
+    writeOctomapBt(small, dir + "/map.bt");
+    writeOctomapOt(small, dir + "/map.ot");
+    std::mt19937 rng(7);
+    for (const char* name : {"/map.bt", "/map.ot"}) {
+      const Bytes original = readBytes(dir + name);
+      Bytes cut(original.begin(), original.begin() + original.size() / 2);
+      writeBytes(dir + "/cut", cut);
+      QVERIFY2(octomapError(dir + "/cut").contains("truncated at byte"),
+               qPrintable(octomapError(dir + "/cut")));
+      for (int round = 0; round < 100; ++round) {
+        Bytes b = original;
+        const std::size_t from = 60;  // keep the header, damage the nodes
+        for (int f = 0; f < 3; ++f)
+          b[from + rng() % (b.size() - from)] ^= static_cast<unsigned char>(1u << (rng() % 8));
+        if (round % 2 == 0)
+          b.resize(from + rng() % (b.size() - from));
+        writeBytes(dir + "/fuzz", b);
+        octomapError(dir + "/fuzz");  // refused or read, never a crash
+      }
+    }
+  }
+  void cellsBeyondOctomapRangeAreRefused() {
+    VoxelGrid grid;
+    grid.setLogOdds({40000, 0, 0}, 1.0f);
+    QVERIFY_EXCEPTION_THROWN(writeOctomapBt(grid, tempDir("octomap-range") + "/far.bt"),
+                             InvalidArgument);
+  }
+#else
+  void octomapFunctionsSayOctomapIsMissing() {
+    QVERIFY(!octomapSupported());
+    try {
+      readOctomap("x.bt");
+      QFAIL("no error");
+    } catch (const Error& e) {
+      QVERIFY(QString(e.what()).contains("built without OctoMap"));
+    }
+  }
+#endif
+};
+
+QTEST_APPLESS_MAIN(TestMapFiles)
+#include "TestMapFiles.moc"

@@ -1,0 +1,178 @@
+#include <QtTest>
+
+#include <cmath>
+
+#include <octomap/OcTree.h>
+
+#include "MapTestMain.h"
+#include "MapTestSupport.h"
+#include "pvgrid/Error.h"
+#include "pvgrid/map/VoxelGrid.h"
+#include "pvgrid/sweep/Cloud.h"
+
+using namespace pvgrid;
+
+namespace {
+
+/// A cloud of single beams from `origin`.
+Cloud beams(const Eigen::Vector3f& origin, std::initializer_list<Eigen::Vector3f> points,
+            BeamKind kind = BeamKind::Hit) {
+  Cloud c;
+  for (const Eigen::Vector3f& p : points)
+    c.add(p, origin, kind);
+  return c;
+}
+
+OccupancyOptions at(double resolution) {
+  OccupancyOptions o;
+  o.resolution = resolution;
+  return o;
+}
+
+}  // namespace
+
+class TestOccupancy : public QObject {
+  Q_OBJECT
+ private slots:
+  void defaultsAreOctomapsAndValid() {
+    const OccupancyOptions o;
+    o.validate();
+    const octomap::OcTree tree(0.1);
+    QCOMPARE(logOddsOf(o.prob_hit), tree.getProbHitLog());
+    QCOMPARE(logOddsOf(o.prob_miss), tree.getProbMissLog());
+    QCOMPARE(logOddsOf(o.clamp_min), tree.getClampingThresMinLog());
+    QCOMPARE(logOddsOf(o.clamp_max), tree.getClampingThresMaxLog());
+    QVERIFY(std::abs(logOddsOf(0.7) - 0.8473f) < 1e-4f);
+    QVERIFY(std::abs(logOddsOf(0.4) + 0.4055f) < 1e-4f);
+  }
+  void invalidOptionsThrow() {
+    OccupancyOptions o;
+    o.resolution = 0.005;
+    QVERIFY_EXCEPTION_THROWN(o.validate(), InvalidArgument);
+    o = {};
+    o.prob_hit = 0.4;
+    QVERIFY_EXCEPTION_THROWN(VoxelGrid{o}, InvalidArgument);
+    o = {};
+    o.max_range = 0.0;
+    QVERIFY_EXCEPTION_THROWN(o.validate(), InvalidArgument);
+    o = {};
+    o.threads = -1;
+    QVERIFY_EXCEPTION_THROWN(o.validate(), InvalidArgument);
+  }
+  void relaxedLogitUsesTau() {
+    QCOMPARE(probabilityOf(0.0, 1.0), 0.5);
+    QVERIFY(std::abs(probabilityOf(0.8473, 1.0) - 0.7) < 1e-4);
+    QVERIFY(std::abs(probabilityOf(0.8473, 2.0) - 1.0 / (1.0 + std::exp(-0.8473 / 2.0))) < 1e-12);
+  }
+  void cellBoundariesMatchOctomapCoordToKey() {
+    const VoxelGrid grid(at(0.05));
+    const octomap::OcTree tree(0.05);
+    for (double x : {-1.0, -0.05, -0.0499999, -1e-9, 0.0, 0.05, 0.1, 0.15, 3.3, -7.35}) {
+      const Eigen::Vector3d p(x, -x, 0.5 * x);
+      const octomap::OcTreeKey k =
+          tree.coordToKey(octomap::point3d(float(p.x()), float(p.y()), float(p.z())));
+      QVERIFY(grid.keyOf(p.cast<float>().cast<double>()) == test::fromOctomapKey(k));
+    }
+  }
+  void unknownIsDistinctFromObservedAtOneHalf() {
+    VoxelGrid grid(at(0.1));
+    const VoxelKey k{3, -4, 5};
+    QCOMPARE(grid.state(k), CellState::Unknown);
+    QCOMPARE(grid.probability(k), 0.5);
+    QVERIFY(!grid.cell(k).observed);
+    grid.setLogOdds(k, 0.0f);
+    QVERIFY(grid.cell(k).observed);
+    QCOMPARE(grid.probability(k), 0.5);
+    QCOMPARE(grid.state(k), CellState::Free);  // occupied needs p > threshold
+    QCOMPARE(grid.counts().observed(), std::size_t(1));
+    QCOMPARE(grid.state(VoxelKey{3, -4, 6}), CellState::Unknown);
+  }
+  void oneBeamGivesFreeCellsAndOneHit() {
+    VoxelGrid grid(at(0.1));
+    const IntegrationStats s =
+        grid.integrate(beams({0.05f, 0.05f, 0.05f}, {{1.05f, 0.05f, 0.05f}}), 0);
+    QCOMPARE(s.ray_steps, std::size_t(10));
+    QCOMPARE(grid.counts().occupied, std::size_t(1));
+    QCOMPARE(grid.counts().free, std::size_t(10));
+    QCOMPARE(grid.cell(VoxelKey{10, 0, 0}).log_odds, logOddsOf(0.7));
+    QCOMPARE(grid.cell(VoxelKey{4, 0, 0}).log_odds, logOddsOf(0.4));
+    QVERIFY(std::abs(grid.probability(Eigen::Vector3d(1.05, 0.05, 0.05)) - 0.7) < 1e-6);
+    const CellBox box = grid.bounds();
+    QVERIFY(box.min == (VoxelKey{0, 0, 0}));
+    QVERIFY(box.max == (VoxelKey{10, 0, 0}));
+    QCOMPARE(grid.cellsInProbabilityRange(0.6, 1.0).size(), std::size_t(1));
+  }
+  void hitWinsOverMissInOneSweep() {
+    VoxelGrid grid(at(0.1));
+    // The second beam ends in cell 5, which the first beam crosses.
+    grid.integrate(beams({0.05f, 0.05f, 0.05f}, {{1.05f, 0.05f, 0.05f}, {0.55f, 0.05f, 0.05f}}), 0);
+    QCOMPARE(grid.cell(VoxelKey{5, 0, 0}).log_odds, logOddsOf(0.7));
+    QCOMPARE(grid.counts().occupied, std::size_t(2));
+  }
+  void eachCellUpdatedOncePerSweep() {
+    VoxelGrid grid(at(0.1));
+    Cloud c;
+    for (int i = 0; i < 50; ++i)
+      c.add({1.05f, 0.05f + 0.001f * i, 0.05f}, {0.05f, 0.05f, 0.05f}, BeamKind::Hit);
+    grid.integrate(c, 0);
+    QCOMPARE(grid.cell(VoxelKey{10, 0, 0}).log_odds, logOddsOf(0.7));
+    QCOMPARE(grid.cell(VoxelKey{3, 0, 0}).log_odds, logOddsOf(0.4));
+  }
+  void clampingMatchesOctomapOverManySweeps() {
+    OccupancyOptions o = at(0.1);
+    VoxelGrid grid(o);
+    octomap::OcTree tree(0.1);
+    const Cloud c = beams({0.05f, 0.05f, 0.05f}, {{0.75f, 0.05f, 0.05f}});
+    for (int sweep = 0; sweep < 12; ++sweep) {
+      grid.integrate(c, sweep);
+      tree.insertPointCloud(test::octomapHits(c), octomap::point3d(0.05f, 0.05f, 0.05f));
+      const float hit = tree.search(octomap::point3d(0.75f, 0.05f, 0.05f))->getLogOdds();
+      const float miss = tree.search(octomap::point3d(0.35f, 0.05f, 0.05f))->getLogOdds();
+      QCOMPARE(grid.cell(Eigen::Vector3d(0.75, 0.05, 0.05)).log_odds, hit);
+      QCOMPARE(grid.cell(Eigen::Vector3d(0.35, 0.05, 0.05)).log_odds, miss);
+    }
+    QCOMPARE(grid.cell(Eigen::Vector3d(0.75, 0.05, 0.05)).log_odds, logOddsOf(o.clamp_max));
+    QCOMPARE(grid.cell(Eigen::Vector3d(0.35, 0.05, 0.05)).log_odds, logOddsOf(o.clamp_min));
+    QVERIFY(std::abs(grid.probability(Eigen::Vector3d(0.75, 0.05, 0.05)) - 0.971) < 1e-6);
+    QCOMPARE(grid.sweepCount(), 12);
+  }
+  void noReturnMarksFreeSpaceOnly() {
+    OccupancyOptions o = at(0.1);
+    o.no_return_free_length = 1.0;
+    VoxelGrid grid(o);
+    grid.integrate(beams({0.05f, 0.05f, 0.05f}, {{30.05f, 0.05f, 0.05f}}, BeamKind::NoReturn), 0);
+    QCOMPARE(grid.counts().occupied, std::size_t(0));
+    QCOMPARE(grid.counts().free, std::size_t(10));  // cells 0..9; the cut end (1.05 m) is not free
+    o.no_return_free_length = 0.0;
+    VoxelGrid none(o);
+    none.integrate(beams({0.05f, 0.05f, 0.05f}, {{30.05f, 0.05f, 0.05f}}, BeamKind::NoReturn), 0);
+    QCOMPARE(none.counts().observed(), std::size_t(0));
+  }
+  void maxRangeCutsRaysLikeOctomap() {
+    OccupancyOptions o = at(0.1);
+    o.max_range = 2.0;
+    VoxelGrid grid(o);
+    const Cloud c = beams({0.01f, 0.02f, 0.03f},
+                          {{5.0f, 1.0f, 0.3f}, {1.0f, 0.5f, -0.2f}, {-3.0f, 2.5f, 1.0f}});
+    grid.integrate(c, 0);
+    octomap::OcTree tree(0.1);
+    tree.insertPointCloud(test::octomapHits(c), octomap::point3d(0.01f, 0.02f, 0.03f), 2.0);
+    const test::OctomapAgreement a = test::compareWithOctomap(grid, tree);
+    QCOMPARE(a.pvgrid_occupied, std::size_t(1));
+    QCOMPARE(a.octomap_occupied, a.pvgrid_occupied);
+    QCOMPARE(a.octomap_free, a.pvgrid_free);
+    QCOMPARE(a.same_log_odds, a.union_cells);
+  }
+  void memoryGrowsWithObservedCells() {
+    VoxelGrid grid(at(0.1));
+    const std::size_t empty = grid.memoryBytes();
+    grid.integrate(beams({0.05f, 0.05f, 0.05f}, {{5.05f, 0.05f, 0.05f}}), 0);
+    QVERIFY(grid.memoryBytes() > empty);
+    QCOMPARE(grid.blockCount(), std::size_t(7));  // cells 0..50 along x: blocks 0..6
+    grid.clear();
+    QCOMPARE(grid.counts().observed(), std::size_t(0));
+  }
+};
+
+PVGRID_MAP_SUITE(TestOccupancy);
+#include "TestOccupancy.moc"
