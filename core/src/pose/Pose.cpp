@@ -15,7 +15,9 @@ Pose Pose::fromXyzRpy(double x, double y, double z, double roll, double pitch, d
   return pose;
 }
 
-Pose Pose::fromVector(const Vector6d& v) { return fromXyzRpy(v[0], v[1], v[2], v[3], v[4], v[5]); }
+Pose Pose::fromVector(const Vector6d& v) {
+  return fromXyzRpy(v[0], v[1], v[2], v[3], v[4], v[5]);
+}
 
 Pose Pose::fromIsometry(const Eigen::Isometry3d& transform) {
   Pose pose;
@@ -67,7 +69,9 @@ Pose Pose::inverse() const {
   return result;
 }
 
-Pose Pose::between(const Pose& from, const Pose& to) { return from.inverse().compose(to); }
+Pose Pose::between(const Pose& from, const Pose& to) {
+  return from.inverse().compose(to);
+}
 
 double Pose::translationDistance(const Pose& other) const {
   return (position - other.position).norm();

@@ -17,11 +17,10 @@ class TestPose : public QObject {
   void eulerOrderIsZyx() {
     const double roll = 0.3, pitch = -0.4, yaw = 1.1;
     const Pose pose = Pose::fromXyzRpy(1, 2, 3, roll, pitch, yaw);
-    const Eigen::Matrix3d expected =
-        (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
-         Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
-         Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
-            .toRotationMatrix();
+    const Eigen::Matrix3d expected = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+                                      Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+                                      Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
+                                         .toRotationMatrix();
     QVERIFY(pose.orientation.toRotationMatrix().isApprox(expected, 1e-12));
   }
   void vectorRoundTrip() {
