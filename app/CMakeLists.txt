@@ -1,1 +1,5 @@
-
+add_subdirectory(cli)
+add_subdirectory(bench)
+if(PVGRID_BUILD_GUI)
+  add_subdirectory(workbench)
+endif()

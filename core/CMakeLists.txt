@@ -3,11 +3,62 @@
 add_library(pvgrid_core
   src/Error.cpp
   src/dataset/Dataset.cpp
+  src/io/AtomicFile.cpp
+  src/io/DatasetManifestReader.cpp
+  src/io/DatasetManifestWriter.cpp
+  src/io/DatasetReader.cpp
+  src/io/JsonSupport.cpp
+  src/io/PointCloudFile.cpp
+  src/io/PointCloudHeaders.cpp
+  src/io/SceneJson.cpp
+  src/io/SensorJson.cpp
+  src/io/SweepCsvReader.cpp
+  src/io/SweepCsvWriter.cpp
+  src/io/TextLines.cpp
+  src/io/ThreeDtk.cpp
+  src/io/XyzText.cpp
   src/pose/Pose.cpp
+  src/pose/BayesRuleFilter.cpp
+  src/pose/GaussianFusion.cpp
+  src/pose/MatchingFilter.cpp
+  src/pose/OdometryFilter.cpp
+  src/pose/OdometryModel.cpp
+  src/pose/PoseFilter.cpp
+  src/pose/PoseTangent.cpp
+  src/pose/PoseWithCovariance.cpp
+  src/pose/RecursiveBayesFilter.cpp
+  src/registration/ScanMatcher.cpp
+  src/registration/ScanMatcherAlign.cpp
+  src/registration/ScanMatcherCloud.cpp
+  src/registration/ScanMatcherCovariance.cpp
   src/sweep/Cloud.cpp
   src/sweep/SensorModel.cpp
   src/sweep/Sweep.cpp
   src/sweep/SweepConversion.cpp
+  src/map/Block.cpp
+  src/map/CrispIntegrator.cpp
+  src/map/OccupancyOptions.cpp
+  src/map/PvgFileFormat.cpp
+  src/map/PvgFileReader.cpp
+  src/map/PvgFileWriter.cpp
+  src/map/RayCast.cpp
+  src/map/RelaxedIntegrator.cpp
+  src/map/VoxelGrid.cpp
+  src/analysis/DenseVolume.cpp
+  src/analysis/Gradient.cpp
+  src/analysis/GradientArrows.cpp
+  src/analysis/Histogram.cpp
+  src/analysis/Metrics.cpp
+  src/analysis/PathPreview.cpp
+  src/analysis/Sampling.cpp
+  src/analysis/Slice.cpp
+  src/analysis/Streamline.cpp
+  src/analysis/SurfaceVoxels.cpp
+  src/analysis/Threshold.cpp
+  src/sim/Random.cpp
+  src/sim/SceneRayCaster.cpp
+  src/sim/SimulatedSweep.cpp
+  src/sim/Simulator.cpp
 )
 add_library(pvgrid::core ALIAS pvgrid_core)
 target_include_directories(pvgrid_core PUBLIC
@@ -24,4 +75,7 @@ if(PVGRID_WITH_OCTOMAP)
   target_compile_definitions(pvgrid_core PUBLIC PVGRID_HAVE_OCTOMAP=1)
   target_include_directories(pvgrid_core SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
   target_link_libraries(pvgrid_core PRIVATE ${OCTOMAP_LIBRARIES})
+  target_sources(pvgrid_core PRIVATE src/map/OctomapFile.cpp src/map/OctomapScan.cpp)
+else()
+  target_sources(pvgrid_core PRIVATE src/map/OctomapFileUnavailable.cpp)
 endif()

@@ -9,17 +9,21 @@ namespace {
 std::string fileMessage(const std::string& path, const std::string& action,
                         const std::string& reason) {
   std::string message = "cannot " + action + " '" + path + "'";
-  if (!reason.empty()) message += ": " + reason;
+  if (!reason.empty())
+    message += ": " + reason;
   return message;
 }
 
 std::string parseMessage(const std::string& path, std::size_t line, std::size_t column,
                          const std::string& expected, const std::string& found) {
   std::string message = path;
-  if (line > 0) message += ":" + std::to_string(line);
-  if (column > 0) message += ":" + std::to_string(column);
+  if (line > 0)
+    message += ":" + std::to_string(line);
+  if (column > 0)
+    message += ":" + std::to_string(column);
   message += ": expected " + expected;
-  if (!found.empty()) message += ", found " + found;
+  if (!found.empty())
+    message += ", found " + found;
   return message;
 }
 
@@ -41,9 +45,12 @@ Progress& nullProgress() {
 }
 
 void throwIfCancelled(const Progress& progress) {
-  if (progress.isCancelled()) throw Cancelled();
+  if (progress.isCancelled())
+    throw Cancelled();
 }
 
-const char* version() { return PVGRID_VERSION_STRING; }
+const char* version() {
+  return PVGRID_VERSION_STRING;
+}
 
 }  // namespace pvgrid

@@ -1,2 +1,26 @@
 pvgrid_add_qtest(NAME test_core_pose SOURCES pose/TestPose.cpp LIBS pvgrid::core)
+pvgrid_add_qtest(NAME test_core_pose_fusion SOURCES pose/TestGaussianFusion.cpp LIBS pvgrid::core)
+pvgrid_add_qtest(NAME test_core_pose_filters SOURCES pose/TestPoseFilters.cpp LIBS pvgrid::core)
+pvgrid_add_qtest(NAME test_core_registration SOURCES registration/TestScanMatcher.cpp LIBS pvgrid::core)
 pvgrid_add_qtest(NAME test_core_sweep SOURCES sweep/TestSweepConversion.cpp LIBS pvgrid::core)
+pvgrid_add_qtest(NAME test_core_sim SOURCES sim/TestSimulator.cpp LIBS pvgrid::core)
+pvgrid_add_qtest(NAME test_core_io
+  SOURCES io/IoTestMain.cpp io/TestAtomicFile.cpp io/TestSweepCsv.cpp io/TestDatasetManifest.cpp
+          io/TestSceneJson.cpp io/TestPointCloudFile.cpp io/TestThreeDtk.cpp
+          io/TestDatasetReader.cpp io/TestBrokenFiles.cpp
+  LIBS pvgrid::core)
+pvgrid_add_qtest(NAME test_core_analysis SOURCES analysis/AnalysisTestMain.cpp analysis/TestDenseVolume.cpp analysis/TestGradient.cpp analysis/TestPathPreview.cpp analysis/TestSlice.cpp analysis/TestSelection.cpp analysis/TestMetrics.cpp LIBS pvgrid::core)
+pvgrid_add_qtest(NAME test_core_mapfile SOURCES map/TestMapFiles.cpp LIBS pvgrid::core)
+if(PVGRID_WITH_OCTOMAP)
+  target_include_directories(test_core_mapfile SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+  target_link_libraries(test_core_mapfile PRIVATE ${OCTOMAP_LIBRARIES})
+endif()
+# The voxel grid's tests check it against liboctomap cell by cell, so they need OctoMap.
+if(PVGRID_WITH_OCTOMAP)
+  pvgrid_add_qtest(NAME test_core_map
+    SOURCES map/MapTestMain.cpp map/TestOccupancy.cpp map/TestRayCast.cpp map/TestRelaxed.cpp
+            map/TestRealScans.cpp
+    LIBS pvgrid::core)
+  target_include_directories(test_core_map SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+  target_link_libraries(test_core_map PRIVATE ${OCTOMAP_LIBRARIES})
+endif()

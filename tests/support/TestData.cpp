@@ -18,7 +18,8 @@ struct TemporaryDirectories {
   std::vector<std::filesystem::path> paths;
   ~TemporaryDirectories() {
     std::error_code ignored;
-    for (const auto& p : paths) std::filesystem::remove_all(p, ignored);
+    for (const auto& p : paths)
+      std::filesystem::remove_all(p, ignored);
   }
 };
 
@@ -36,7 +37,8 @@ std::string binaryPath(const std::string& relative) {
 
 std::string realDataPath(const std::string& relative) {
   const std::filesystem::path root = env("PVGRID_REALDATA_DIR", PVGRID_TEST_REALDATA_DIR);
-  if (!std::filesystem::is_directory(root)) return {};
+  if (!std::filesystem::is_directory(root))
+    return {};
   return (root / relative).string();
 }
 

@@ -20,23 +20,29 @@ const char* datasetKindName(DatasetKind kind) {
 }
 
 Pose Dataset::odometryPose(std::size_t k) const {
-  if (k >= stops.size()) throw InvalidArgument("stop " + std::to_string(k) + " out of range");
+  if (k >= stops.size())
+    throw InvalidArgument("stop " + std::to_string(k) + " out of range");
   Pose pose;
-  for (std::size_t i = 0; i <= k; ++i) pose = pose.compose(stops[i].odometry);
+  for (std::size_t i = 0; i <= k; ++i)
+    pose = pose.compose(stops[i].odometry);
   return pose;
 }
 
 Cloud Dataset::stopCloud(std::size_t k) const {
-  if (k >= stops.size()) throw InvalidArgument("stop " + std::to_string(k) + " out of range");
+  if (k >= stops.size())
+    throw InvalidArgument("stop " + std::to_string(k) + " out of range");
   const Stop& stop = stops[k];
-  if (const auto* sweep = std::get_if<Sweep>(&stop.data)) return sweepToCloud(*sweep, sensor);
+  if (const auto* sweep = std::get_if<Sweep>(&stop.data))
+    return sweepToCloud(*sweep, sensor);
   return std::get<Cloud>(stop.data);
 }
 
 bool Dataset::hasTruth() const {
-  if (stops.empty()) return false;
+  if (stops.empty())
+    return false;
   for (const Stop& stop : stops) {
-    if (!stop.truth) return false;
+    if (!stop.truth)
+      return false;
   }
   return true;
 }

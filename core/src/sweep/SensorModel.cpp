@@ -26,14 +26,17 @@ SensorModel SensorModel::sickLms() {
 }
 
 BeamKind SensorModel::classify(double range) const {
-  if (!std::isfinite(range) || range == 0.0 || range > range_max) return BeamKind::NoReturn;
-  if (range < range_min) return BeamKind::Invalid;
+  if (!std::isfinite(range) || range == 0.0 || range > range_max)
+    return BeamKind::NoReturn;
+  if (range < range_min)
+    return BeamKind::Invalid;
   return BeamKind::Hit;
 }
 
 void SensorModel::validate() const {
   auto require = [](bool ok, const char* what) {
-    if (!ok) throw InvalidArgument(std::string("invalid sensor model: ") + what);
+    if (!ok)
+      throw InvalidArgument(std::string("invalid sensor model: ") + what);
   };
   require(beams > 0, "beams must be positive");
   require(std::isfinite(angle_min), "angle_min must be finite");

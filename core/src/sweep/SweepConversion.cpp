@@ -15,8 +15,8 @@ Cloud sweepToCloud(const Sweep& sweep, const SensorModel& sensor,
     sin_theta[j] = std::sin(sensor.angleOf(j));
   }
 
-  const bool deskew = options.deskew && sweep.pose_initial && sweep.pose_final &&
-                      sweep.t_final > sweep.t_initial;
+  const bool deskew =
+      options.deskew && sweep.pose_initial && sweep.pose_final && sweep.t_final > sweep.t_initial;
   const Pose start_inverse = deskew ? sweep.pose_initial->inverse() : Pose();
   const Eigen::Isometry3d mount = sensor.mount.isometry();
   const Eigen::Vector3d& o = sensor.optical_offset;
@@ -34,8 +34,10 @@ Cloud sweepToCloud(const Sweep& sweep, const SensorModel& sensor,
     for (int j = 0; j < steps; ++j) {
       const double range = line.ranges[j];
       const BeamKind kind = sensor.classify(range);
-      if (kind == BeamKind::Invalid) continue;
-      if (kind == BeamKind::NoReturn && !options.keep_no_return) continue;
+      if (kind == BeamKind::Invalid)
+        continue;
+      if (kind == BeamKind::NoReturn && !options.keep_no_return)
+        continue;
       const double r = kind == BeamKind::Hit ? range : sensor.range_max;
 
       const double t = line.time + j * sensor.beam_time_increment;

@@ -117,7 +117,8 @@ class TestSweepConversion : public QObject {
     QVERIFY(cloud.origins[1081 + 540].isApprox(Eigen::Vector3f(1, 0, 0), 1e-5f));
     SweepConversionOptions off;
     off.deskew = false;
-    QVERIFY(sweepToCloud(sweep, s, off).points[1081 + 540].isApprox(Eigen::Vector3f(2, 0, 0), 1e-5f));
+    QVERIFY(
+        sweepToCloud(sweep, s, off).points[1081 + 540].isApprox(Eigen::Vector3f(2, 0, 0), 1e-5f));
   }
 };
 

@@ -1,0 +1,9 @@
+#include "Commands.h"
+
+namespace pvgrid::cli {
+
+std::vector<Command> allCommands() {
+  return {infoCommand(), simulateCommand(), renderCommand(), registerCommand()};
+}
+
+}  // namespace pvgrid::cli

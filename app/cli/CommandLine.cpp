@@ -1,0 +1,151 @@
+#include "CommandLine.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+#include "pvgrid/Error.h"
+
+namespace pvgrid::cli {
+namespace {
+
+const OptionSpec* findOption(const Command& command, const std::string& name) {
+  for (const OptionSpec& option : command.options) {
+    if (option.name == name)
+      return &option;
+  }
+  return nullptr;
+}
+
+double toNumber(const std::string& text, const std::string& what) {
+  errno = 0;
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE ||
+      !std::isfinite(value)) {
+    throw InvalidArgument(what + ": expected a number, found '" + text + "'");
+  }
+  return value;
+}
+
+}  // namespace
+
+bool ParsedArgs::has(const std::string& name) const {
+  return std::find(flags.begin(), flags.end(), name) != flags.end() || values.count(name) > 0;
+}
+
+std::optional<std::string> ParsedArgs::value(const std::string& name) const {
+  const auto it = values.find(name);
+  if (it == values.end())
+    return std::nullopt;
+  return it->second;
+}
+
+std::optional<double> ParsedArgs::number(const std::string& name) const {
+  const auto text = value(name);
+  if (!text)
+    return std::nullopt;
+  return toNumber(*text, "--" + name);
+}
+
+std::optional<long long> ParsedArgs::integer(const std::string& name) const {
+  const auto v = number(name);
+  if (!v)
+    return std::nullopt;
+  if (std::floor(*v) != *v) {
+    throw InvalidArgument("--" + name + ": expected an integer, found '" + *value(name) + "'");
+  }
+  return static_cast<long long>(*v);
+}
+
+ParsedArgs parseArguments(const Command& command, const std::vector<std::string>& args) {
+  ParsedArgs parsed;
+  bool options_done = false;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& arg = args[i];
+    if (options_done || arg.size() < 3 || arg.compare(0, 2, "--") != 0) {
+      if (arg == "--") {
+        options_done = true;
+        continue;
+      }
+      if (!options_done && arg.size() > 1 && arg[0] == '-' && !std::isdigit(arg[1]) &&
+          arg[1] != '.') {
+        throw InvalidArgument("unknown option '" + arg + "' for 'pvgrid " + command.name +
+                              "' (see pvgrid " + command.name + " --help)");
+      }
+      parsed.positional.push_back(arg);
+      continue;
+    }
+    std::string name = arg.substr(2);
+    std::optional<std::string> inline_value;
+    if (const auto eq = name.find('='); eq != std::string::npos) {
+      inline_value = name.substr(eq + 1);
+      name = name.substr(0, eq);
+    }
+    const OptionSpec* option = findOption(command, name);
+    if (!option) {
+      throw InvalidArgument("unknown option '--" + name + "' for 'pvgrid " + command.name +
+                            "' (see pvgrid " + command.name + " --help)");
+    }
+    if (option->value_name.empty()) {
+      if (inline_value)
+        throw InvalidArgument("option '--" + name + "' takes no value");
+      parsed.flags.push_back(name);
+      continue;
+    }
+    if (inline_value) {
+      parsed.values[name] = *inline_value;
+    } else if (i + 1 < args.size()) {
+      parsed.values[name] = args[++i];
+    } else {
+      throw InvalidArgument("option '--" + name + "' needs a value " + option->value_name);
+    }
+  }
+  const int n = static_cast<int>(parsed.positional.size());
+  if (n < command.min_positional || (command.max_positional >= 0 && n > command.max_positional)) {
+    throw InvalidArgument("usage: pvgrid " + command.name + " " + command.usage);
+  }
+  return parsed;
+}
+
+std::string commandHelp(const Command& command) {
+  std::ostringstream out;
+  out << "usage: pvgrid " << command.name << " " << command.usage << "\n\n"
+      << command.summary << "\n";
+  if (!command.description.empty())
+    out << "\n" << command.description << "\n";
+  if (!command.options.empty()) {
+    out << "\noptions:\n";
+    for (const OptionSpec& option : command.options) {
+      std::string left = "  --" + option.name;
+      if (!option.value_name.empty())
+        left += " " + option.value_name;
+      out << left;
+      if (left.size() < 28) {
+        out << std::string(28 - left.size(), ' ');
+      } else {
+        out << "\n" << std::string(28, ' ');
+      }
+      out << option.help << "\n";
+    }
+  }
+  return out.str();
+}
+
+std::vector<double> parseNumberList(const std::string& text, std::size_t count,
+                                    const std::string& what) {
+  std::vector<double> numbers;
+  std::stringstream stream(text);
+  std::string item;
+  while (std::getline(stream, item, ','))
+    numbers.push_back(toNumber(item, what));
+  if (numbers.size() != count) {
+    throw InvalidArgument(what + ": expected " + std::to_string(count) +
+                          " comma-separated numbers, found '" + text + "'");
+  }
+  return numbers;
+}
+
+}  // namespace pvgrid::cli

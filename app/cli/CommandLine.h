@@ -1,0 +1,75 @@
+#pragma once
+/// \file CommandLine.h
+/// A small argument parser for pvgrid's subcommands: positionals, `--flag`, `--key VALUE` and
+/// `--key=VALUE`, with generated help text.
+
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace pvgrid::cli {
+
+/// One option a subcommand accepts.
+struct OptionSpec {
+  /// Name without the leading dashes ("json", "resolution").
+  std::string name;
+  /// Placeholder of the value ("R", "FILE"); empty for a flag without a value.
+  std::string value_name;
+  /// One line of help.
+  std::string help;
+};
+
+/// The parsed command line of one subcommand.
+class ParsedArgs {
+ public:
+  /// Positional arguments in order.
+  std::vector<std::string> positional;
+  /// Values of options that take one (last occurrence wins).
+  std::map<std::string, std::string> values;
+  /// Flags that were given.
+  std::vector<std::string> flags;
+
+  /// True when flag `name` was given.
+  bool has(const std::string& name) const;
+  /// The value of option `name`, if given.
+  std::optional<std::string> value(const std::string& name) const;
+  /// The value of option `name` as a double; throws InvalidArgument naming the option.
+  std::optional<double> number(const std::string& name) const;
+  /// The value of option `name` as an integer; throws InvalidArgument naming the option.
+  std::optional<long long> integer(const std::string& name) const;
+};
+
+/// A subcommand of `pvgrid`.
+struct Command {
+  /// Name as typed ("info").
+  std::string name;
+  /// One-line summary for `pvgrid --help`.
+  std::string summary;
+  /// Usage after "pvgrid NAME" ("INPUT [--json]").
+  std::string usage;
+  /// Longer description printed by `pvgrid NAME --help`.
+  std::string description;
+  /// Accepted options.
+  std::vector<OptionSpec> options;
+  /// Minimum and maximum number of positional arguments.
+  int min_positional = 0;
+  /// See min_positional; -1 means unbounded.
+  int max_positional = -1;
+  /// Runs the command; returns the exit status.
+  std::function<int(const ParsedArgs&)> run;
+};
+
+/// Parses `args` (without the program and command names) against `command`'s options.
+/// Throws InvalidArgument for unknown options, missing values or wrong positional counts.
+ParsedArgs parseArguments(const Command& command, const std::vector<std::string>& args);
+
+/// The help text of one command.
+std::string commandHelp(const Command& command);
+
+/// Parses "A,B,C" into numbers; throws InvalidArgument naming `what` unless there are `count`.
+std::vector<double> parseNumberList(const std::string& text, std::size_t count,
+                                    const std::string& what);
+
+}  // namespace pvgrid::cli

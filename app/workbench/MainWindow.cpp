@@ -1,0 +1,154 @@
+#include "MainWindow.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QSettings>
+#include <QStatusBar>
+
+#include <vtkVersion.h>
+
+#include "pvgrid/Version.h"
+#include "pvgrid/widgets/OpenAction.h"
+#include "pvgrid/widgets/SceneView.h"
+#include "pvgrid/widgets/ScreenshotAction.h"
+#include "pvgrid/widgets/SideBySideView.h"
+#include "pvgrid/widgets/StepperPanel.h"
+#include "pvgrid/widgets/WorkbenchSession.h"
+
+namespace pvgrid::workbench {
+
+using namespace pvgrid::widgets;
+
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+  setWindowTitle(tr("pvgrid workbench"));
+  setAcceptDrops(true);
+  session_ = new WorkbenchSession(this);
+  views_ = new SideBySideView(*session_, this);
+  setCentralWidget(views_);
+
+  stepper_ = new StepperPanel(*session_, this);
+  auto* stepper_dock = new QDockWidget(tr("Registration steps"), this);
+  stepper_dock->setObjectName("stepperDock");
+  stepper_dock->setWidget(stepper_);
+  stepper_dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+  addDockWidget(Qt::BottomDockWidgetArea, stepper_dock);
+
+  open_ = new OpenAction(*session_, this);
+  status_step_ = new QLabel(this);
+  status_points_ = new QLabel(this);
+  statusBar()->addWidget(status_step_);
+  statusBar()->addPermanentWidget(status_points_);
+  connect(session_, &WorkbenchSession::stepChanged, this, &MainWindow::refreshStatus);
+  connect(session_, &WorkbenchSession::datasetChanged, this, [this] {
+    setWindowTitle(tr("%1 - pvgrid workbench").arg(QFileInfo(session_->path()).fileName()));
+    refreshRecentMenu();
+  });
+
+  buildMenus();
+  QSettings settings;
+  restoreGeometry(settings.value("window/geometry").toByteArray());
+  restoreState(settings.value("window/state").toByteArray());
+  refreshStatus();
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::buildMenus() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  file->addAction(tr("&Open..."), open_, &OpenAction::chooseAndOpen, QKeySequence::Open);
+  recent_menu_ = file->addMenu(tr("Open &recent"));
+  refreshRecentMenu();
+  file->addSeparator();
+  file->addAction(tr("Save &screenshot of the window..."), this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Screenshot"), "pvgrid.png",
+                                                      tr("PNG images (*.png)"));
+    if (path.isEmpty())
+      return;
+    const QString error = saveWindowScreenshot(*this, path);
+    if (!error.isEmpty())
+      QMessageBox::critical(this, tr("Screenshot"), error);
+  });
+  file->addSeparator();
+  file->addAction(tr("&Quit"), this, &QWidget::close, QKeySequence::Quit);
+
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  const std::pair<const char*, CameraPreset> presets[] = {{"&Top", CameraPreset::Top},
+                                                          {"&Front", CameraPreset::Front},
+                                                          {"&Side", CameraPreset::Side},
+                                                          {"&Iso", CameraPreset::Iso}};
+  int key = Qt::Key_1;
+  for (const auto& [name, preset] : presets) {
+    view->addAction(
+        tr(name), this, [this, p = preset] { views_->setCameraPreset(p); }, QKeySequence(key++));
+  }
+  view->addSeparator();
+  QAction* link = view->addAction(tr("&Link cameras"));
+  link->setCheckable(true);
+  link->setChecked(true);
+  connect(link, &QAction::toggled, views_, &SideBySideView::setCamerasLinked);
+
+  QMenu* step = menuBar()->addMenu(tr("&Step"));
+  step->addAction(tr("&First"), stepper_, &StepperPanel::first, QKeySequence(Qt::Key_Home));
+  step->addAction(tr("&Previous"), stepper_, &StepperPanel::previous, QKeySequence(Qt::Key_Comma));
+  step->addAction(tr("&Next"), stepper_, &StepperPanel::next, QKeySequence(Qt::Key_Period));
+  step->addAction(tr("&Last"), stepper_, &StepperPanel::last, QKeySequence(Qt::Key_End));
+  step->addAction(
+      tr("P&lay / pause"), this, [this] { stepper_->setPlaying(!stepper_->isPlaying()); },
+      QKeySequence(Qt::Key_Space));
+
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("&About pvgrid"), this, &MainWindow::showAbout);
+}
+
+void MainWindow::refreshRecentMenu() {
+  recent_menu_->clear();
+  for (const QString& path : OpenAction::recentFiles()) {
+    recent_menu_->addAction(path, this, [this, path] { open_->open(path); });
+  }
+  recent_menu_->setEnabled(!recent_menu_->isEmpty());
+}
+
+void MainWindow::refreshStatus() {
+  const int n = session_->stepCount();
+  status_step_->setText(n ? tr("step %1 of %2").arg(session_->currentStep() + 1).arg(n)
+                          : tr("nothing open: File > Open, or drop a dataset here"));
+  status_points_->setText(n ? tr("%1 points in this stop").arg(views_->cloudView().pointCount())
+                            : QString());
+}
+
+void MainWindow::showAbout() {
+  QMessageBox::about(
+      this, tr("About pvgrid"),
+      tr("<b>pvgrid %1</b><br>Probabilistic voxel grid maps from tilted 2D laser sweeps."
+         "<br><br>Qt %2, VTK %3")
+          .arg(pvgrid::version(), qVersion(), vtkVersion::GetVTKVersion()));
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  QSettings settings;
+  settings.setValue("window/geometry", saveGeometry());
+  settings.setValue("window/state", saveState());
+  event->accept();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  if (event->mimeData()->hasUrls())
+    event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  const auto urls = event->mimeData()->urls();
+  if (!urls.isEmpty() && urls.front().isLocalFile())
+    open_->open(urls.front().toLocalFile());
+}
+
+}  // namespace pvgrid::workbench

@@ -1,0 +1,27 @@
+# pvgrid_widgets: the workbench's views, panels and actions (Qt + VTK). The scenes come from
+# pvgrid_scene's builders, so the GUI shows what `pvgrid render` draws headless.
+add_library(pvgrid_widgets STATIC
+  include/pvgrid/widgets/OpenAction.h
+  include/pvgrid/widgets/QtProgress.h
+  include/pvgrid/widgets/SceneView.h
+  include/pvgrid/widgets/SideBySideView.h
+  include/pvgrid/widgets/StepperPanel.h
+  include/pvgrid/widgets/WorkbenchSession.h
+  src/OpenAction.cpp
+  src/QtProgress.cpp
+  src/SceneView.cpp
+  src/ScreenshotAction.cpp
+  src/SideBySideView.cpp
+  src/StepperPanel.cpp
+  src/WorkbenchSession.cpp
+)
+add_library(pvgrid::widgets ALIAS pvgrid_widgets)
+set_target_properties(pvgrid_widgets PROPERTIES AUTOMOC ON)
+target_include_directories(pvgrid_widgets PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(pvgrid_widgets
+  PUBLIC pvgrid::scene Qt5::Widgets
+  PRIVATE pvgrid_warnings Qt5::Concurrent VTK::GUISupportQt VTK::RenderingOpenGL2
+          VTK::InteractionStyle VTK::RenderingCore)
+vtk_module_autoinit(TARGETS pvgrid_widgets MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle
+                    VTK::RenderingFreeType)

@@ -1,0 +1,88 @@
+#include "pvgrid/widgets/SideBySideView.h"
+
+#include <QHBoxLayout>
+#include <QSplitter>
+
+#include "pvgrid/widgets/SceneView.h"
+#include "pvgrid/widgets/WorkbenchSession.h"
+
+namespace pvgrid::widgets {
+
+SideBySideView::SideBySideView(WorkbenchSession& session, QWidget* parent)
+    : QWidget(parent), session_(session) {
+  auto* layout = new QHBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  auto* splitter = new QSplitter(Qt::Horizontal, this);
+  cloud_view_ = new SceneView(splitter);
+  map_view_ = new SceneView(splitter);
+  cloud_view_->setObjectName("cloudView");
+  map_view_->setObjectName("mapView");
+  splitter->addWidget(cloud_view_);
+  splitter->addWidget(map_view_);
+  layout->addWidget(splitter);
+
+  map_view_->shareCamera(cloud_view_);
+  connect(cloud_view_, &SceneView::cameraInteraction, this, [this] {
+    if (linked_)
+      map_view_->render();
+  });
+  connect(map_view_, &SceneView::cameraInteraction, this, [this] {
+    if (linked_)
+      cloud_view_->render();
+  });
+  connect(&session_, &WorkbenchSession::datasetChanged, this,
+          [this] { showStep(session_.currentStep(), true); });
+  connect(&session_, &WorkbenchSession::stepChanged, this,
+          [this](int step) { showStep(step, false); });
+}
+
+void SideBySideView::setCamerasLinked(bool linked) {
+  if (linked == linked_)
+    return;
+  linked_ = linked;
+  map_view_->shareCamera(linked ? cloud_view_ : nullptr);
+}
+
+void SideBySideView::setCameraPreset(CameraPreset preset) {
+  cloud_view_->setCameraPreset(preset);
+  if (!linked_)
+    map_view_->setCameraPreset(preset);
+  map_view_->render();
+}
+
+SceneSpec SideBySideView::cloudScene(int step) const {
+  SceneSpec spec;
+  if (step < 0 || step >= session_.stepCount())
+    return spec;
+  CloudLayer layer;
+  layer.cloud = session_.stopCloudWorld(step);
+  layer.color_by = ColorBy::Height;
+  layer.name = "height";
+  spec.clouds.push_back(layer);
+  spec.title = "stop " + std::to_string(step) + ": raw cloud";
+  return spec;
+}
+
+SceneSpec SideBySideView::mapScene(int step) const {
+  SceneSpec spec;
+  if (step < 0 || step >= session_.stepCount())
+    return spec;
+  auto merged = std::make_shared<Cloud>();
+  for (int k = 0; k <= step; ++k)
+    merged->append(*session_.stopCloudWorld(k), k);
+  CloudLayer layer;
+  layer.cloud = merged;
+  layer.color_by = ColorBy::Stop;
+  layer.name = "stop";
+  layer.point_size = 1.5;
+  spec.clouds.push_back(layer);
+  spec.title = "after step " + std::to_string(step) + ": stops 0-" + std::to_string(step);
+  return spec;
+}
+
+void SideBySideView::showStep(int step, bool refit) {
+  cloud_view_->showScene(cloudScene(step), refit);
+  map_view_->showScene(mapScene(step), refit);
+}
+
+}  // namespace pvgrid::widgets

@@ -1,0 +1,85 @@
+#pragma once
+/// \file SceneSpec.h
+/// What a picture shows, without any VTK type: the layers of one viewport (clouds now; voxels,
+/// slices, iso-surfaces and trajectories later), the camera, and the render options. Shared by
+/// `pvgrid render`, the tests and the GUI.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "pvgrid/scene/ColorMap.h"
+#include "pvgrid/sweep/Cloud.h"
+
+namespace pvgrid {
+
+/// The scalar a cloud is coloured by.
+enum class ColorBy {
+  Height,     ///< z of the point in the world frame, metres.
+  Intensity,  ///< the beam's intensity (the cloud must have intensities).
+  Range,      ///< distance from the beam's ray origin to the point, metres.
+  Stop,       ///< the stop index of the beam (Cloud::stop_indices; 0 when absent).
+};
+
+/// Lower-case name ("height").
+const char* colorByName(ColorBy color_by);
+/// Parses "height", "intensity", "range" or "stop"; throws InvalidArgument naming the valid ones.
+ColorBy parseColorBy(const std::string& name);
+
+/// Where the camera looks from. Axis-aligned presets look along world axes (z up):
+/// top along -z (up +y), front along +y (up +z), side along -x (up +z), iso along (-1, +1, -1).
+enum class CameraPreset { Top, Front, Side, Iso };
+
+/// Lower-case name ("iso").
+const char* cameraPresetName(CameraPreset preset);
+/// Parses "top", "front", "side" or "iso"; throws InvalidArgument naming the valid ones.
+CameraPreset parseCameraPreset(const std::string& name);
+
+/// Background colour scheme (text, axes and scalar bar labels follow it).
+enum class Background { White, Dark };
+
+/// Parses "white" or "dark"; throws InvalidArgument naming the valid ones.
+Background parseBackground(const std::string& name);
+
+/// A point cloud layer: the Hit points of `cloud` (NoReturn beams are not drawn).
+struct CloudLayer {
+  /// The points in the world frame; shared, never copied by the builders.
+  std::shared_ptr<const Cloud> cloud;
+  /// Scalar the points are coloured by.
+  ColorBy color_by = ColorBy::Height;
+  /// Colour map for the scalar.
+  ColorMapName color_map = ColorMapName::Viridis;
+  /// Point size in pixels.
+  double point_size = 2.0;
+  /// Name of the layer, used as scalar bar title prefix ("cloud").
+  std::string name = "cloud";
+};
+
+/// One viewport: its layers, camera and decorations.
+struct SceneSpec {
+  /// Point cloud layers (the first one with a scalar gives the scalar bar).
+  std::vector<CloudLayer> clouds;
+  /// Camera preset; the camera is fitted to the bounds of all layers.
+  CameraPreset camera = CameraPreset::Iso;
+  /// Title drawn in the top-left corner (empty: none).
+  std::string title;
+  /// Draw a scalar bar for the first layer's colouring.
+  bool show_scalar_bar = true;
+  /// Draw world axes at the origin with a scale note ("axes: 1 m").
+  bool show_axes = true;
+};
+
+/// Options of an image, shared by every viewport of it.
+struct RenderOptions {
+  /// Image width in pixels (all viewports together).
+  int width = 1280;
+  /// Image height in pixels.
+  int height = 720;
+  /// Background scheme.
+  Background background = Background::White;
+};
+
+/// Parses "WxH" ("1280x720"); throws InvalidArgument unless both are in 16..8192.
+void parseImageSize(const std::string& text, int& width, int& height);
+
+}  // namespace pvgrid

@@ -1,0 +1,38 @@
+#pragma once
+/// \file Decorations.h
+/// The parts of a picture around the data: scalar bar, world axes with their scale, title.
+
+#include <string>
+#include <vector>
+
+#include <vtkSmartPointer.h>
+
+#include "pvgrid/scene/SceneSpec.h"
+#include "pvgrid/scene/vtk/CloudActor.h"
+
+class vtkProp;
+
+namespace pvgrid {
+
+/// Colours of text and lines on `background`.
+Rgb foregroundColor(Background background);
+/// The background colour itself.
+Rgb backgroundColor(Background background);
+
+/// A vertical scalar bar at the right edge of the viewport for `coloring`; `font_size` in pixels.
+vtkSmartPointer<vtkProp> buildScalarBar(const ScalarColoring& coloring, Background background,
+                                        int font_size);
+
+/// A round axis length for data of largest extent `extent`: 1, 2 or 5 times a power of ten,
+/// about a fifth of the extent.
+double niceAxisLength(double extent);
+
+/// World axes at the origin (x red, y green, z blue) of length niceAxisLength(bounds), and a
+/// note in the bottom-left corner giving that length ("axes: 1 m").
+std::vector<vtkSmartPointer<vtkProp>> buildAxes(const Aabb& bounds, Background background,
+                                                int font_size);
+
+/// `text` in the top-left corner.
+vtkSmartPointer<vtkProp> buildTitle(const std::string& text, Background background, int font_size);
+
+}  // namespace pvgrid

@@ -1,0 +1,41 @@
+#pragma once
+/// \file SceneBuilder.h
+/// Fills a vtkRenderer with a SceneSpec: the one place that assembles the builders, used by the
+/// offscreen renderer and by the GUI's own views alike.
+
+#include <cstddef>
+
+#include "pvgrid/scene/SceneSpec.h"
+
+class vtkRenderer;
+
+namespace pvgrid {
+
+/// What populate() put into the renderer (for tests and status lines).
+struct SceneSummary {
+  /// Points drawn over all cloud layers.
+  std::size_t points = 0;
+  /// World bounds of everything drawn.
+  Aabb bounds;
+};
+
+/// Assembles one viewport's props from the builders.
+class SceneBuilder {
+ public:
+  /// A builder for images with these options (background, text size from the height).
+  explicit SceneBuilder(RenderOptions options = {});
+
+  /// Sets the background of `renderer`, adds every layer and decoration of `spec` and fits the
+  /// camera for a viewport of `viewport_width` x `viewport_height` pixels. Does not clear props
+  /// already in the renderer. Throws InvalidArgument for layers that cannot be drawn.
+  SceneSummary populate(vtkRenderer& renderer, const SceneSpec& spec, int viewport_width,
+                        int viewport_height) const;
+
+  /// World bounds of the drawable content of `spec` (Hit points of every layer).
+  static Aabb bounds(const SceneSpec& spec);
+
+ private:
+  RenderOptions options_;
+};
+
+}  // namespace pvgrid
