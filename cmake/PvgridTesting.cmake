@@ -12,7 +12,7 @@ function(pvgrid_add_qtest)
   if(ARG_GUI)
     list(APPEND ARG_LABELS gui)
   else()
-    list(APPEND _env "QT_QPA_PLATFORM=offscreen")
+    list(APPEND _env "QT_QPA_PLATFORM=offscreen" "DISPLAY=")
   endif()
   set_tests_properties(${ARG_NAME} PROPERTIES ENVIRONMENT "${_env}" LABELS "${ARG_LABELS}"
                                               TIMEOUT 600)

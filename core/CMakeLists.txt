@@ -31,11 +31,19 @@ add_library(pvgrid_core
   src/registration/ScanMatcherAlign.cpp
   src/registration/ScanMatcherCloud.cpp
   src/registration/ScanMatcherCovariance.cpp
+  src/registration/MapHistory.cpp
+  src/registration/RegistrationOptions.cpp
+  src/registration/RegistrationSession.cpp
+  src/registration/SessionAccuracy.cpp
+  src/registration/SessionFilter.cpp
+  src/registration/SessionMatching.cpp
+  src/registration/SessionTarget.cpp
   src/sweep/Cloud.cpp
   src/sweep/SensorModel.cpp
   src/sweep/Sweep.cpp
   src/sweep/SweepConversion.cpp
   src/map/Block.cpp
+  src/map/CellHistory.cpp
   src/map/CrispIntegrator.cpp
   src/map/OccupancyOptions.cpp
   src/map/PvgFileFormat.cpp

@@ -67,4 +67,57 @@ void configureOctomap(octomap::OcTree& tree, const OccupancyOptions& options) {
   tree.setOccupancyThres(options.occupancy_threshold);
 }
 
+bool sharesOneOrigin(const Cloud& cloud) {
+  for (const Eigen::Vector3f& o : cloud.origins) {
+    if (o != cloud.origins.front())
+      return false;
+  }
+  return true;
+}
+
+void insertIntoOctomap(octomap::OcTree& tree, const Cloud& cloud, const octomap::Pointcloud& hits,
+                       double max_range) {
+  if (cloud.empty())
+    return;
+  if (sharesOneOrigin(cloud)) {
+    const Eigen::Vector3f& o = cloud.origins.front();
+    tree.insertPointCloud(hits, octomap::point3d(o.x(), o.y(), o.z()), max_range);
+    return;
+  }
+  // OccupancyOcTreeBase::computeUpdate (1.9.7, no bounding box) with a per-beam origin.
+  octomap::KeySet free_cells;
+  octomap::KeySet occupied_cells;
+  octomap::KeyRay ray;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    if (cloud.kinds[i] != BeamKind::Hit)
+      continue;
+    const Eigen::Vector3f& o = cloud.origins[i];
+    const Eigen::Vector3f& q = cloud.points[i];
+    const octomap::point3d origin(o.x(), o.y(), o.z());
+    const octomap::point3d p(q.x(), q.y(), q.z());
+    if (max_range < 0.0 || (p - origin).norm() <= max_range) {
+      if (tree.computeRayKeys(origin, p, ray))
+        free_cells.insert(ray.begin(), ray.end());
+      octomap::OcTreeKey key;
+      if (tree.coordToKeyChecked(p, key))
+        occupied_cells.insert(key);
+    } else {
+      const octomap::point3d direction = (p - origin).normalized();
+      const octomap::point3d end = origin + direction * float(max_range);
+      if (tree.computeRayKeys(origin, end, ray))
+        free_cells.insert(ray.begin(), ray.end());
+    }
+  }
+  for (auto it = free_cells.begin(); it != free_cells.end();) {
+    if (occupied_cells.count(*it))
+      it = free_cells.erase(it);
+    else
+      ++it;
+  }
+  for (const octomap::OcTreeKey& key : free_cells)
+    tree.updateNode(key, false);
+  for (const octomap::OcTreeKey& key : occupied_cells)
+    tree.updateNode(key, true);
+}
+
 }  // namespace pvgrid::bench

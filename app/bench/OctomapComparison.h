@@ -41,4 +41,14 @@ octomap::Pointcloud octomapHits(const Cloud& cloud);
 /// Sets `tree`'s hit/miss/clamping probabilities to those of `options`.
 void configureOctomap(octomap::OcTree& tree, const OccupancyOptions& options);
 
+/// True when every beam of `cloud` has the same origin (one insertPointCloud call suffices).
+bool sharesOneOrigin(const Cloud& cloud);
+
+/// Integrates the Hit beams of `cloud` (its `hits`, from octomapHits) into `tree` as one scan:
+/// insertPointCloud from the common origin when sharesOneOrigin, else insertPointCloud's own
+/// steps with each beam's origin (computeRayKeys and coordToKeyChecked into key sets, occupied
+/// cells removed from the free ones, then updateNode for free and for occupied cells).
+void insertIntoOctomap(octomap::OcTree& tree, const Cloud& cloud, const octomap::Pointcloud& hits,
+                       double max_range);
+
 }  // namespace pvgrid::bench

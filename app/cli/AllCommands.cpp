@@ -3,7 +3,8 @@
 namespace pvgrid::cli {
 
 std::vector<Command> allCommands() {
-  return {infoCommand(), simulateCommand(), renderCommand(), registerCommand()};
+  return {infoCommand(),   simulateCommand(), renderCommand(), registerCommand(),
+          exportCommand(), evalCommand(),     buildCommand(),  benchCommand()};
 }
 
 }  // namespace pvgrid::cli

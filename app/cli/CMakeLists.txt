@@ -2,10 +2,23 @@
 add_executable(pvgrid
   main.cpp
   AllCommands.cpp
+  BenchCommand.cpp
+  BuildCommand.cpp
+  EvalCommand.cpp
+  SessionJson.cpp
+  report/BitmapFont.cpp
+  report/Plot.cpp
+  report/Report.cpp
   CommandLine.cpp
+  ExportCommand.cpp
   InfoCommand.cpp
+  InputMap.cpp
+  MapInfo.cpp
+  MapInput.cpp
   RegisterCommand.cpp
   RenderCommand.cpp
+  RenderInput.cpp
+  RenderViews.cpp
   SimulateCommand.cpp
   TerminalProgress.cpp
 )
@@ -13,3 +26,8 @@ add_executable(pvgrid
 target_link_libraries(pvgrid PRIVATE pvgrid::offscreen pvgrid::scene pvgrid::core pvgrid_warnings
                                      nlohmann_json::nlohmann_json)
 install(TARGETS pvgrid RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# `pvgrid bench --against octomap` needs liboctomap (through app/bench's support library).
+if(PVGRID_WITH_OCTOMAP)
+  target_link_libraries(pvgrid PRIVATE pvgrid_bench_support)
+  target_compile_definitions(pvgrid PRIVATE PVGRID_CLI_WITH_OCTOMAP_BENCH=1)
+endif()

@@ -43,6 +43,11 @@ std::optional<std::string> ParsedArgs::value(const std::string& name) const {
   return it->second;
 }
 
+std::vector<std::string> ParsedArgs::valuesOf(const std::string& name) const {
+  const auto it = all_values.find(name);
+  return it == all_values.end() ? std::vector<std::string>{} : it->second;
+}
+
 std::optional<double> ParsedArgs::number(const std::string& name) const {
   const auto text = value(name);
   if (!text)
@@ -102,6 +107,7 @@ ParsedArgs parseArguments(const Command& command, const std::vector<std::string>
     } else {
       throw InvalidArgument("option '--" + name + "' needs a value " + option->value_name);
     }
+    parsed.all_values[name].push_back(parsed.values[name]);
   }
   const int n = static_cast<int>(parsed.positional.size());
   if (n < command.min_positional || (command.max_positional >= 0 && n > command.max_positional)) {

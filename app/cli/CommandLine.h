@@ -30,11 +30,15 @@ class ParsedArgs {
   std::map<std::string, std::string> values;
   /// Flags that were given.
   std::vector<std::string> flags;
+  /// Every value of every option, in the order given (for options that may be repeated).
+  std::map<std::string, std::vector<std::string>> all_values;
 
   /// True when flag `name` was given.
   bool has(const std::string& name) const;
   /// The value of option `name`, if given.
   std::optional<std::string> value(const std::string& name) const;
+  /// All values of option `name` in order (empty when not given).
+  std::vector<std::string> valuesOf(const std::string& name) const;
   /// The value of option `name` as a double; throws InvalidArgument naming the option.
   std::optional<double> number(const std::string& name) const;
   /// The value of option `name` as an integer; throws InvalidArgument naming the option.

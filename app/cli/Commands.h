@@ -16,6 +16,16 @@ Command simulateCommand();
 Command renderCommand();
 /// `pvgrid register SOURCE TARGET [--init T] [--method M] [--json]`: aligns two clouds.
 Command registerCommand();
+/// `pvgrid export INPUT [--mesh FILE] [--volume FILE.vti] [...]`: writes the map for other
+/// programs.
+Command exportCommand();
+
+/// `pvgrid build INPUT --out MAP.pvg [...]`: integrates an input into a voxel grid map.
+Command buildCommand();
+/// `pvgrid bench INPUT --against octomap --resolution R [...]`: pvgrid against liboctomap.
+Command benchCommand();
+/// `pvgrid eval INPUT [--filters rbf,brf,...] --report DIR`: registration report per filter.
+Command evalCommand();
 
 /// All commands in the order `pvgrid --help` lists them.
 std::vector<Command> allCommands();

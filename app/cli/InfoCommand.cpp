@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "Commands.h"
+#include "MapInfo.h"
 #include "TerminalProgress.h"
 #include "pvgrid/Units.h"
 #include "pvgrid/io/DatasetReader.h"
@@ -32,6 +33,8 @@ nlohmann::ordered_json poseJson(const Pose& pose) {
 
 int runInfo(const ParsedArgs& args) {
   const std::string& path = args.positional.front();
+  if (isMapFilePath(path))
+    return describeMapFile(path, args.has("json"));
   TerminalProgress progress;
   const Dataset dataset = loadDataset(path, progress);
 
@@ -125,7 +128,7 @@ int runInfo(const ParsedArgs& args) {
 Command infoCommand() {
   Command c;
   c.name = "info";
-  c.summary = "describe an input: kind, stops, lines, points, no-return beams, bounds, sensor";
+  c.summary = "describe an input (stops, points, bounds, sensor) or a map (.pvg, .bt, .ot)";
   c.usage = "PATH [--json]";
   c.description =
       "PATH is a dataset folder or dataset.json, a 3DTK scan folder, a sweep CSV, or a "
@@ -134,7 +137,11 @@ Command infoCommand() {
       "With --json one object is printed with the keys path, kind, name, stops, lines, points,\n"
       "no_return, points_per_stop, no_return_per_stop, lines_per_stop, bounds {min, max} (world\n"
       "frame, odometry poses, metres), sensor, has_truth, has_scene and odometry_poses\n"
-      "([x, y, z, roll, pitch, yaw], metres and degrees).";
+      "([x, y, z, roll, pitch, yaw], metres and degrees).\n"
+      "A map file (.pvg, .bt, .ot) is described instead: with --json the keys path, kind\n"
+      "(\"map\"), format (pvg, bt, ot), resolution, occupied, free, observed, bytes (grid\n"
+      "memory), file_bytes, blocks, bounds {min, max} (metres, cell corners) or null,\n"
+      "cell_bounds, sweeps and options (the occupancy options).";
   c.options = {{"json", "", "print one JSON object instead of text"}};
   c.min_positional = 1;
   c.max_positional = 1;

@@ -1,154 +1,198 @@
-// pvgrid render INPUT --out IMAGE.png [--view LIST] [--stop K] [--colormap NAME]
-//               [--color-by height|intensity|range|stop] [--camera top|front|side|iso]
-//               [--size WxH] [--background white|dark] [--point-size PX]
-// Renders pictures of an input headlessly (OSMesa, no X server needed) into a PNG file.
+// pvgrid render INPUT --out IMAGE.png [--view LIST] [--stop K] [--threshold P_MIN:P_MAX]
+//               [--slice X,Y,Z:NX,NY,NZ] [--iso P] [--clip-z MAX] [--colormap NAME]
+//               [--camera P] [--size WxH] [--resolution R] [--steps] [--side-by-side] ...
+// Renders pictures of a dataset or a map file headlessly (OSMesa, no X server needed).
 
-#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "Commands.h"
+#include "MapInput.h"
+#include "RenderInput.h"
+#include "RenderViews.h"
 #include "TerminalProgress.h"
 #include "pvgrid/Error.h"
-#include "pvgrid/io/DatasetReader.h"
 #include "pvgrid/offscreen/OffscreenRender.h"
 #include "pvgrid/scene/SceneSpec.h"
 
 namespace pvgrid::cli {
 namespace {
 
-/// Views `--view` knows; only those with available = true can be drawn today.
-struct ViewInfo {
-  const char* name;
-  bool available;
-  const char* needs;
-};
-
-constexpr ViewInfo kViews[] = {
-    {"cloud", true, ""},
-    {"voxels", false, "the voxel grid"},
-    {"gradient", false, "the voxel grid and its gradient"},
-    {"slice", false, "the voxel grid"},
-    {"iso", false, "the voxel grid"},
-    {"trajectory", false, "the registration history"},
-};
-
-std::string viewNames(bool available_only) {
-  std::string names;
-  for (const ViewInfo& v : kViews) {
-    if (available_only && !v.available)
-      continue;
-    if (!names.empty())
-      names += ", ";
-    names += v.name;
+ViewOptions parseViewOptions(const ParsedArgs& args) {
+  ViewOptions options;
+  if (const auto map = args.value("colormap"))
+    options.color_map = parseColorMap(*map);
+  if (const auto color_by = args.value("color-by"))
+    options.color_by = parseColorBy(*color_by);
+  if (const auto size = args.number("point-size")) {
+    if (!(*size >= 1.0 && *size <= 50.0))
+      throw InvalidArgument("--point-size must be in 1..50 pixels");
+    options.point_size = *size;
   }
-  return names;
+  options.camera = parseCameraPreset(args.value("camera").value_or("iso"));
+  if (const auto threshold = args.value("threshold"))
+    options.threshold = parseProbabilityRange(*threshold);
+  if (const auto slice = args.value("slice"))
+    options.slice = parseSlicePlane(*slice);
+  if (const auto iso = args.number("iso")) {
+    if (!(*iso > 0.0 && *iso < 1.0))
+      throw InvalidArgument("--iso must lie strictly between 0 and 1");
+    options.iso_p = *iso;
+  }
+  if (const auto clip = args.number("clip-z")) {
+    if (!std::isfinite(*clip))
+      throw InvalidArgument("--clip-z must be a finite height in metres");
+    options.clip_z = *clip;
+  }
+  if (const auto scale = args.number("sigma-scale")) {
+    if (!(*scale > 0.0 && *scale <= 100.0))
+      throw InvalidArgument("--sigma-scale must be in (0, 100]");
+    options.sigma_scale = *scale;
+  }
+  return options;
 }
 
-/// Parses "cloud" or "cloud,voxels": every name must be a known, available view.
-std::vector<std::string> parseViews(const std::string& text) {
-  std::vector<std::string> views;
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    const std::size_t comma = std::min(text.find(',', start), text.size());
-    const std::string name = text.substr(start, comma - start);
-    const ViewInfo* info = nullptr;
-    for (const ViewInfo& v : kViews) {
-      if (name == v.name)
-        info = &v;
-    }
-    if (!info) {
-      throw InvalidArgument("unknown view '" + name + "' in --view (valid: " + viewNames(false) +
-                            ")");
-    }
-    if (!info->available) {
-      throw InvalidArgument("view '" + name + "' is not available yet: it needs " + info->needs +
-                            " (available now: " + viewNames(true) + ")");
-    }
-    views.push_back(name);
-    start = comma + 1;
-  }
-  return views;
+std::string stopsText(std::size_t n) {
+  return std::to_string(n) + (n == 1 ? " stop" : " stops");
 }
 
-/// The merged world-frame cloud of the stops to draw, each placed by its odometry pose.
-std::shared_ptr<Cloud> worldCloud(const Dataset& dataset, const std::vector<std::size_t>& stops,
-                                  Progress& progress) {
-  auto merged = std::make_shared<Cloud>();
-  for (std::size_t i = 0; i < stops.size(); ++i) {
-    progress.update(static_cast<double>(i) / stops.size(), "converting sweeps");
-    const std::size_t k = stops[i];
-    merged->append(dataset.stopCloud(k).transformed(dataset.odometryPose(k)), static_cast<int>(k));
+/// The viewports of one picture: the raw cloud of `side_stop` first when asked, then the views.
+std::vector<SceneSpec> viewports(const std::vector<ViewInfo>& views, const ViewData& data,
+                                 const ViewOptions& options, std::optional<std::size_t> side_stop) {
+  std::vector<SceneSpec> scenes;
+  if (side_stop) {
+    ViewData side = data;
+    side.stops = {*side_stop};
+    side.subject = "stop " + std::to_string(*side_stop);
+    scenes.push_back(buildViewScene(allViews().front(), side, options));
   }
-  return merged;
+  for (const ViewInfo& view : views)
+    scenes.push_back(buildViewScene(view, data, options));
+  return scenes;
 }
 
 int runRender(const ParsedArgs& args) {
-  const std::string& input = args.positional.front();
+  const std::string& input_path = args.positional.front();
   const auto out = args.value("out");
   if (!out || out->empty())
-    throw InvalidArgument("pvgrid render needs --out IMAGE.png");
+    throw InvalidArgument("pvgrid render needs --out IMAGE.png (with --steps: --out DIR)");
 
   // Check every option before the (possibly long) load.
-  const std::vector<std::string> views = parseViews(args.value("view").value_or("cloud"));
-  RenderOptions options;
+  const bool steps = args.has("steps");
+  const bool side_by_side = args.has("side-by-side");
+  const auto view_text = args.value("view");
+  RenderOptions render;
   if (const auto size = args.value("size"))
-    parseImageSize(*size, options.width, options.height);
+    parseImageSize(*size, render.width, render.height);
   if (const auto bg = args.value("background"))
-    options.background = parseBackground(*bg);
-  CloudLayer layer;
-  if (const auto map = args.value("colormap"))
-    layer.color_map = parseColorMap(*map);
-  const auto color_by = args.value("color-by");
-  if (color_by)
-    layer.color_by = parseColorBy(*color_by);
-  if (const auto size = args.number("point-size")) {
-    if (!(*size >= 1.0 && *size <= 50.0)) {
-      throw InvalidArgument("--point-size must be in 1..50 pixels");
-    }
-    layer.point_size = *size;
-  }
-  const CameraPreset camera = parseCameraPreset(args.value("camera").value_or("iso"));
+    render.background = parseBackground(*bg);
+  const ViewOptions options = parseViewOptions(args);
+  OccupancyOptions occupancy;
+  occupancy.resolution = args.number("resolution").value_or(0.05);
+  occupancy.mode = OccupancyMode::Crisp;
+  occupancy.validate();
   const auto stop = args.integer("stop");
 
   TerminalProgress progress;
-  const Dataset dataset = loadDataset(input, progress);
-  if (dataset.stops.empty())
-    throw InvalidArgument(input + " has no stops to render");
-  std::vector<std::size_t> stops;
-  if (stop) {
-    if (*stop < 0 || static_cast<std::size_t>(*stop) >= dataset.stops.size()) {
-      throw InvalidArgument("--stop " + std::to_string(*stop) + " is out of range: " + input +
-                            " has " + std::to_string(dataset.stops.size()) + " stops (0.." +
-                            std::to_string(dataset.stops.size() - 1) + ")");
-    }
-    stops.push_back(static_cast<std::size_t>(*stop));
+  const RenderInput input = loadRenderInput(input_path, progress);
+  const bool map_file = !input.dataset;
+  std::vector<ViewInfo> views;
+  if (view_text) {
+    views = parseViews(*view_text);
   } else {
-    for (std::size_t k = 0; k < dataset.stops.size(); ++k)
-      stops.push_back(k);
+    views = parseViews(map_file || steps || side_by_side ? "voxels" : "cloud");
   }
-  // All stops of a multi-stop dataset are coloured by stop unless asked otherwise.
-  if (!color_by && stops.size() > 1)
-    layer.color_by = ColorBy::Stop;
-  layer.cloud = worldCloud(dataset, stops, progress);
-  progress.finish();
+  bool need_map = false;
+  for (const ViewInfo& v : views)
+    need_map = need_map || v.needs_map;
 
-  std::vector<SceneSpec> viewports;
-  for (const std::string& view : views) {
-    SceneSpec scene;
-    scene.camera = camera;
-    scene.clouds.push_back(layer);
-    scene.title = view + ": " +
-                  (stop ? "stop " + std::to_string(*stop)
-                        : std::to_string(stops.size()) + (stops.size() == 1 ? " stop" : " stops"));
-    viewports.push_back(scene);
+  ViewData data;
+  data.input = input_path;
+  if (map_file) {
+    if (steps)
+      throw InvalidArgument("--steps needs a dataset (the map after each step), but " + input_path +
+                            " is a map file");
+    if (side_by_side)
+      throw InvalidArgument("--side-by-side needs the sweeps of a dataset, but " + input_path +
+                            " is a map file without them");
+    if (stop)
+      throw InvalidArgument("--stop needs a dataset, but " + input_path + " is a map file");
+    data.map = input.map_file;
+    data.subject = std::filesystem::path(input_path).filename().string();
+    for (const ViewInfo& v : views) {
+      if (v.needs_sweeps)
+        buildViewScene(v, data, options);  // throws: the view needs sweeps
+    }
+    const std::vector<SceneSpec> scenes = viewports(views, data, options, std::nullopt);
+    progress.finish();
+    renderSideBySideToPng(scenes, render, *out);
+    std::cout << "wrote " << *out << " (" << render.width << "x" << render.height << ", "
+              << scenes.size() << (scenes.size() == 1 ? " view" : " views") << ")\n";
+    return 0;
   }
-  renderSideBySideToPng(viewports, options, *out);
-  std::cout << "wrote " << *out << " (" << options.width << "x" << options.height << ", "
-            << layer.cloud->hitCount() << " points, " << viewports.size()
-            << (viewports.size() == 1 ? " view" : " views") << ")\n";
+
+  const Dataset& dataset = *input.dataset;
+  data.dataset = &dataset;
+  const std::size_t n = dataset.stops.size();
+  if (stop && (*stop < 0 || static_cast<std::size_t>(*stop) >= n)) {
+    throw InvalidArgument("--stop " + std::to_string(*stop) + " is out of range: " + input_path +
+                          " has " + stopsText(n) + " (0.." + std::to_string(n - 1) + ")");
+  }
+  const int last = stop ? static_cast<int>(*stop) : static_cast<int>(n) - 1;
+  StepState state;
+
+  if (steps) {
+    std::filesystem::create_directories(*out);
+    for (int k = 0; k <= last; ++k) {
+      advanceToStep(dataset, k, occupancy, state, progress);
+      data.map = state.map;
+      data.poses = state.poses;
+      data.step = k;
+      data.stops = {static_cast<std::size_t>(k)};
+      data.subject = "step " + std::to_string(k);
+      const std::vector<SceneSpec> scenes = viewports(
+          views, data, options,
+          side_by_side ? std::optional<std::size_t>(static_cast<std::size_t>(k)) : std::nullopt);
+      char name[32];
+      std::snprintf(name, sizeof name, "step_%03d.png", k);
+      const std::string path = (std::filesystem::path(*out) / name).string();
+      renderSideBySideToPng(scenes, render, path);
+      progress.finish();
+      std::cout << "wrote " << path << "\n";
+    }
+    return 0;
+  }
+
+  if (need_map) {
+    advanceToStep(dataset, last, occupancy, state, progress);
+    data.map = state.map;
+    data.poses = state.poses;
+    data.step = last;
+  } else {
+    const PoseSource poses = odometryPoseSource(dataset);
+    for (std::size_t k = 0; k < n; ++k)
+      data.poses.push_back(poses(k));
+  }
+  if (stop) {
+    data.stops = {static_cast<std::size_t>(*stop)};
+    data.subject = "stop " + std::to_string(*stop);
+  } else {
+    for (std::size_t k = 0; k < n; ++k)
+      data.stops.push_back(k);
+    data.subject = stopsText(n);
+  }
+  const std::vector<SceneSpec> scenes = viewports(
+      views, data, options,
+      side_by_side ? std::optional<std::size_t>(static_cast<std::size_t>(last)) : std::nullopt);
+  progress.finish();
+  renderSideBySideToPng(scenes, render, *out);
+  std::cout << "wrote " << *out << " (" << render.width << "x" << render.height << ", "
+            << scenes.size() << (scenes.size() == 1 ? " view" : " views") << ")\n";
   return 0;
 }
 
@@ -157,24 +201,36 @@ int runRender(const ParsedArgs& args) {
 Command renderCommand() {
   Command c;
   c.name = "render";
-  c.summary = "render a picture of an input to a PNG file, headless (no display needed)";
+  c.summary = "render pictures of a dataset or a map file to PNG files, headless";
   c.usage =
-      "INPUT --out IMAGE.png [--view cloud] [--stop K] [--colormap NAME] [--color-by C] "
-      "[--camera P] [--size WxH]";
+      "INPUT --out IMAGE.png [--view LIST] [--stop K] [--threshold P_MIN:P_MAX] "
+      "[--slice X,Y,Z:NX,NY,NZ] [--iso P] [--clip-z MAX] [--camera P] [--size WxH] "
+      "[--steps] [--side-by-side]";
   c.description =
-      "INPUT is anything 'pvgrid info' reads. Without --stop every stop is drawn, placed by its\n"
-      "odometry pose and coloured by stop; with --stop K only stop K (world frame, coloured by\n"
-      "height). --view takes a comma list; several views are drawn side by side in one image.\n"
-      "Available views: " +
-      viewNames(true) + " (later: voxels, gradient, slice, iso, trajectory).\n" +
-      "Colour maps: " + colorMapNameList() +
-      ".\nRendering uses OSMesa (software OpenGL): it works without an X server and gives the "
-      "same\npixels on every machine.";
-  c.options = {{"out", "IMAGE.png", "the PNG file to write (required)"},
-               {"view", "LIST", "comma list of views (default cloud)"},
-               {"stop", "K", "draw only stop K (0-based)"},
+      "INPUT is a dataset (anything 'pvgrid info' reads; the map is built on the fly from\n"
+      "stops 0..K at their odometry poses, crisp, at --resolution) or a map file (.pvg, .bt,\n"
+      ".ot). --view takes a comma list, drawn side by side: " +
+      viewNameList() +
+      ".\ncloud and trajectory need the sweeps of a dataset. With --steps, --out is a folder\n"
+      "and one image per registration step k is written (step_000.png, ...): the map after\n"
+      "step k. --side-by-side puts the raw cloud of the stop left of the views.\n"
+      "Colour maps: " +
+      colorMapNameList() +
+      ".\nRendering uses OSMesa (software OpenGL): no X server needed, the same pixels on every\n"
+      "machine.";
+  c.options = {{"out", "PATH", "the PNG file to write (with --steps: a folder; required)"},
+               {"view", "LIST", "comma list of views (default cloud; voxels for map files)"},
+               {"stop", "K", "draw stop K; the map holds stops 0..K (default: all)"},
+               {"threshold", "P_MIN:P_MAX", "cells drawn by voxels (default occupied, (0.5, 1])"},
+               {"slice", "X,Y,Z:NX,NY,NZ", "slice plane: point and normal (default z, centre)"},
+               {"iso", "P", "iso value of the iso view (default 0.6)"},
+               {"clip-z", "MAX", "hide everything above this height (metres), e.g. a ceiling"},
+               {"resolution", "R", "cell size of maps built from datasets (default 0.05 m)"},
+               {"sigma-scale", "S", "ellipsoids of the trajectory view at S sigma (default 1)"},
+               {"steps", "", "one image per registration step into the --out folder"},
+               {"side-by-side", "", "the raw cloud of the stop beside the views"},
                {"colormap", "NAME", "colour map (default viridis)"},
-               {"color-by", "C", "height, intensity, range or stop"},
+               {"color-by", "C", "cloud colouring: height, intensity, range or stop"},
                {"camera", "P", "top, front, side or iso (default iso)"},
                {"size", "WxH", "image size in pixels (default 1280x720)"},
                {"background", "B", "white (default) or dark"},

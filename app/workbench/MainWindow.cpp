@@ -17,11 +17,14 @@
 #include <vtkVersion.h>
 
 #include "pvgrid/Version.h"
+#include "pvgrid/map/VoxelGrid.h"
 #include "pvgrid/widgets/OpenAction.h"
+#include "pvgrid/widgets/RegistrationPanel.h"
 #include "pvgrid/widgets/SceneView.h"
 #include "pvgrid/widgets/ScreenshotAction.h"
 #include "pvgrid/widgets/SideBySideView.h"
 #include "pvgrid/widgets/StepperPanel.h"
+#include "pvgrid/widgets/ThresholdPanel.h"
 #include "pvgrid/widgets/WorkbenchSession.h"
 
 namespace pvgrid::workbench {
@@ -35,12 +38,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   views_ = new SideBySideView(*session_, this);
   setCentralWidget(views_);
 
+  panels_menu_ = new QMenu(tr("&Panels"), this);
   stepper_ = new StepperPanel(*session_, this);
-  auto* stepper_dock = new QDockWidget(tr("Registration steps"), this);
-  stepper_dock->setObjectName("stepperDock");
-  stepper_dock->setWidget(stepper_);
-  stepper_dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
-  addDockWidget(Qt::BottomDockWidgetArea, stepper_dock);
+  addDock(stepper_, tr("Registration steps"), "stepperDock", Qt::BottomDockWidgetArea);
+  threshold_ = new ThresholdPanel(*session_, *views_, this);
+  addDock(threshold_, tr("Threshold"), "thresholdDock", Qt::RightDockWidgetArea);
+  registration_ = new RegistrationPanel(*session_, this);
+  addDock(registration_, tr("Registration"), "registrationDock", Qt::RightDockWidgetArea);
 
   open_ = new OpenAction(*session_, this);
   status_step_ = new QLabel(this);
@@ -48,6 +52,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   statusBar()->addWidget(status_step_);
   statusBar()->addPermanentWidget(status_points_);
   connect(session_, &WorkbenchSession::stepChanged, this, &MainWindow::refreshStatus);
+  connect(session_, &WorkbenchSession::stepCompleted, this, [this] {
+    if (ceiling_hidden_)
+      setCeilingHidden(true);
+  });
   connect(session_, &WorkbenchSession::datasetChanged, this, [this] {
     setWindowTitle(tr("%1 - pvgrid workbench").arg(QFileInfo(session_->path()).fileName()));
     refreshRecentMenu();
@@ -62,6 +70,30 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 
 MainWindow::~MainWindow() = default;
 
+void MainWindow::addDock(QWidget* panel, const QString& title, const char* name,
+                         Qt::DockWidgetArea area) {
+  auto* dock = new QDockWidget(title, this);
+  dock->setObjectName(name);
+  dock->setWidget(panel);
+  dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable |
+                    QDockWidget::DockWidgetClosable);
+  addDockWidget(area, dock);
+  panels_menu_->addAction(dock->toggleViewAction());
+}
+
+void MainWindow::setCeilingHidden(bool hidden) {
+  ceiling_hidden_ = hidden;
+  std::optional<double> max_z;
+  const int last = session_->completedSteps() - 1;
+  if (hidden && last >= 0) {
+    // The top 4 cells of the registered map: a room's ceiling, seen from above.
+    const VoxelGrid& map = *session_->mapAfter(last);
+    const CellBox box = map.bounds();
+    if (!box.isEmpty())
+      max_z = map.centerOf(box.max).z() - 4 * map.resolution();
+  }
+  views_->setMaxHeight(max_z);
+}
 void MainWindow::buildMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   file->addAction(tr("&Open..."), open_, &OpenAction::chooseAndOpen, QKeySequence::Open);
@@ -91,6 +123,10 @@ void MainWindow::buildMenus() {
         tr(name), this, [this, p = preset] { views_->setCameraPreset(p); }, QKeySequence(key++));
   }
   view->addSeparator();
+  QAction* ceiling = view->addAction(tr("&Hide the ceiling"));
+  ceiling->setCheckable(true);
+  ceiling->setShortcut(QKeySequence(Qt::Key_H));
+  connect(ceiling, &QAction::toggled, this, &MainWindow::setCeilingHidden);
   QAction* link = view->addAction(tr("&Link cameras"));
   link->setCheckable(true);
   link->setChecked(true);
@@ -105,6 +141,7 @@ void MainWindow::buildMenus() {
       tr("P&lay / pause"), this, [this] { stepper_->setPlaying(!stepper_->isPlaying()); },
       QKeySequence(Qt::Key_Space));
 
+  menuBar()->addMenu(panels_menu_);
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&About pvgrid"), this, &MainWindow::showAbout);
 }
@@ -121,7 +158,9 @@ void MainWindow::refreshStatus() {
   const int n = session_->stepCount();
   status_step_->setText(n ? tr("step %1 of %2").arg(session_->currentStep() + 1).arg(n)
                           : tr("nothing open: File > Open, or drop a dataset here"));
-  status_points_->setText(n ? tr("%1 points in this stop").arg(views_->cloudView().pointCount())
+  status_points_->setText(n ? tr("%1 points in this stop, %2 cells shown")
+                                  .arg(views_->cloudView().pointCount())
+                                  .arg(views_->shownCellCount())
                             : QString());
 }
 

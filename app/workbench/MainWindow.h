@@ -7,6 +7,8 @@
 
 namespace pvgrid::widgets {
 class OpenAction;
+class RegistrationPanel;
+class ThresholdPanel;
 class SideBySideView;
 class StepperPanel;
 class WorkbenchSession;
@@ -32,6 +34,12 @@ class MainWindow : public QMainWindow {
   widgets::StepperPanel& stepper() const { return *stepper_; }
   /// The open action (entry points for scripted starts and tests).
   widgets::OpenAction& openAction() const { return *open_; }
+  /// The threshold panel.
+  widgets::ThresholdPanel& thresholdPanel() const { return *threshold_; }
+  /// The registration options panel.
+  widgets::RegistrationPanel& registrationPanel() const { return *registration_; }
+  /// Hides (or shows again) the top of the map and the clouds: a room's ceiling.
+  void setCeilingHidden(bool hidden);
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -40,6 +48,7 @@ class MainWindow : public QMainWindow {
 
  private:
   void buildMenus();
+  void addDock(QWidget* panel, const QString& title, const char* name, Qt::DockWidgetArea area);
   void refreshRecentMenu();
   void refreshStatus();
   void showAbout();
@@ -48,6 +57,10 @@ class MainWindow : public QMainWindow {
   widgets::SideBySideView* views_ = nullptr;
   widgets::StepperPanel* stepper_ = nullptr;
   widgets::OpenAction* open_ = nullptr;
+  widgets::ThresholdPanel* threshold_ = nullptr;
+  widgets::RegistrationPanel* registration_ = nullptr;
+  QMenu* panels_menu_ = nullptr;
+  bool ceiling_hidden_ = false;
   QMenu* recent_menu_ = nullptr;
   QLabel* status_step_ = nullptr;
   QLabel* status_points_ = nullptr;

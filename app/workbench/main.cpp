@@ -1,5 +1,6 @@
 // pvgrid-workbench: the desktop program. Also scriptable for documentation, tests and bug
-// reports: pvgrid-workbench INPUT [--step K] [--screenshot FILE.png] [--size WxH] [--quit].
+// reports: pvgrid-workbench INPUT [--step K] [--filter F] [--threshold P_MIN:P_MAX]
+// [--resolution R] [--hide-ceiling] [--screenshot FILE.png] [--size WxH] [--quit].
 
 #include <QVTKOpenGLNativeWidget.h>
 #include <QApplication>
@@ -7,13 +8,17 @@
 #include <QSurfaceFormat>
 #include <QTimer>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "MainWindow.h"
 #include "pvgrid/Version.h"
+#include "pvgrid/pose/PoseFilter.h"
 #include "pvgrid/scene/SceneSpec.h"
 #include "pvgrid/widgets/OpenAction.h"
+#include "pvgrid/widgets/RegistrationPanel.h"
 #include "pvgrid/widgets/ScreenshotAction.h"
+#include "pvgrid/widgets/ThresholdPanel.h"
 #include "pvgrid/widgets/WorkbenchSession.h"
 
 namespace {
@@ -44,7 +49,13 @@ int main(int argc, char** argv) {
   const QCommandLineOption screenshot("screenshot", "save a PNG of the whole window", "FILE");
   const QCommandLineOption size("size", "window size, e.g. 1600x900", "WxH");
   const QCommandLineOption quit("quit", "quit after opening (and the screenshot)");
-  parser.addOptions({step, screenshot, size, quit});
+  const QCommandLineOption filter("filter", "pose filter: rbf (default), brf, odometry, matching",
+                                  "F");
+  const QCommandLineOption threshold("threshold", "cells shown: p in (P_MIN, P_MAX]",
+                                     "P_MIN:P_MAX");
+  const QCommandLineOption resolution("resolution", "map resolution in metres (default 0.05)", "R");
+  const QCommandLineOption hide_ceiling("hide-ceiling", "hide the top of the map (a ceiling)");
+  parser.addOptions({step, filter, threshold, resolution, hide_ceiling, screenshot, size, quit});
   parser.process(app);
 
   pvgrid::workbench::MainWindow window;
@@ -58,6 +69,42 @@ int main(int argc, char** argv) {
     }
     window.resize(w, h);
   }
+  pvgrid::RegistrationOptions options = window.session().registrationOptions();
+  if (parser.isSet(filter)) {
+    const std::string name = parser.value(filter).toStdString();
+    const auto names = pvgrid::poseFilterNames();
+    if (std::find(names.begin(), names.end(), name) == names.end()) {
+      fail("--filter: expected rbf, brf, odometry or matching, found '" + parser.value(filter) +
+           "'");
+    }
+    options.filter = name;
+  }
+  if (parser.isSet(resolution)) {
+    bool ok = false;
+    options.occupancy.resolution = parser.value(resolution).toDouble(&ok);
+    if (!ok)
+      fail("--resolution: expected metres, found '" + parser.value(resolution) + "'");
+  }
+  try {
+    options.validate();
+  } catch (const std::exception& e) {
+    fail(e.what());
+  }
+  window.session().setRegistrationOptions(options);
+  window.registrationPanel().setOptions(options);
+  if (parser.isSet(threshold)) {
+    const QStringList parts = parser.value(threshold).split(':');
+    bool ok_min = false;
+    bool ok_max = false;
+    const double p_min = parts.value(0).toDouble(&ok_min);
+    const double p_max = parts.value(1).toDouble(&ok_max);
+    if (parts.size() != 2 || !ok_min || !ok_max || p_min < 0 || p_max > 1 || p_min > p_max) {
+      fail("--threshold: expected P_MIN:P_MAX with 0 <= P_MIN <= P_MAX <= 1, found '" +
+           parser.value(threshold) + "'");
+    }
+    window.thresholdPanel().setRange(p_min, p_max);
+  }
+  const bool scripted = parser.isSet(screenshot) || parser.isSet(quit) || parser.isSet(step);
   const QStringList inputs = parser.positionalArguments();
   if (inputs.size() > 1)
     fail("give at most one INPUT");
@@ -70,6 +117,10 @@ int main(int argc, char** argv) {
       window.openAction().report_error(error);
     }
   }
+  if (scripted)
+    window.session().runner().waitForFinished();
+  if (parser.isSet(hide_ceiling))
+    window.setCeilingHidden(true);
   if (parser.isSet(step)) {
     bool ok = false;
     const int k = parser.value(step).toInt(&ok);

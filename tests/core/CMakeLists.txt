@@ -19,8 +19,16 @@ endif()
 if(PVGRID_WITH_OCTOMAP)
   pvgrid_add_qtest(NAME test_core_map
     SOURCES map/MapTestMain.cpp map/TestOccupancy.cpp map/TestRayCast.cpp map/TestRelaxed.cpp
-            map/TestRealScans.cpp
+            map/TestRealScans.cpp map/TestSetBlock.cpp map/TestCellHistory.cpp
     LIBS pvgrid::core)
   target_include_directories(test_core_map SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
   target_link_libraries(test_core_map PRIVATE ${OCTOMAP_LIBRARIES})
+endif()
+# The registration session (sample data and the 3DTK scans) and its benchmark (not a test).
+pvgrid_add_qtest(NAME test_core_session SOURCES registration/TestRegistrationSession.cpp registration/TestSessionRealScans.cpp registration/SessionTestMain.cpp LIBS pvgrid::core)
+add_executable(bench_registration registration/BenchRegistration.cpp)
+target_link_libraries(bench_registration PRIVATE pvgrid::core pvgrid_warnings)
+if(PVGRID_WITH_OCTOMAP)
+  target_include_directories(bench_registration SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+  target_link_libraries(bench_registration PRIVATE ${OCTOMAP_LIBRARIES})
 endif()

@@ -1,18 +1,26 @@
 # pvgrid_widgets: the workbench's views, panels and actions (Qt + VTK). The scenes come from
 # pvgrid_scene's builders, so the GUI shows what `pvgrid render` draws headless.
 add_library(pvgrid_widgets STATIC
+  include/pvgrid/widgets/HistogramRangeWidget.h
   include/pvgrid/widgets/OpenAction.h
   include/pvgrid/widgets/QtProgress.h
   include/pvgrid/widgets/SceneView.h
   include/pvgrid/widgets/SideBySideView.h
+  include/pvgrid/widgets/RegistrationPanel.h
+  include/pvgrid/widgets/RegistrationRunner.h
   include/pvgrid/widgets/StepperPanel.h
+  include/pvgrid/widgets/ThresholdPanel.h
   include/pvgrid/widgets/WorkbenchSession.h
+  src/HistogramRangeWidget.cpp
   src/OpenAction.cpp
   src/QtProgress.cpp
   src/SceneView.cpp
   src/ScreenshotAction.cpp
   src/SideBySideView.cpp
+  src/RegistrationPanel.cpp
+  src/RegistrationRunner.cpp
   src/StepperPanel.cpp
+  src/ThresholdPanel.cpp
   src/WorkbenchSession.cpp
 )
 add_library(pvgrid::widgets ALIAS pvgrid_widgets)

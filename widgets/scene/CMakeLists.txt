@@ -4,6 +4,7 @@
 # used by the offscreen renderer and the GUI are in include/pvgrid/scene/vtk/ and only
 # forward-declare VTK classes.
 add_library(pvgrid_scene STATIC
+  src/ArrowActor.cpp
   src/Camera.cpp
   src/CloudActor.cpp
   src/ColorMap.cpp
@@ -11,16 +12,28 @@ add_library(pvgrid_scene STATIC
   src/Compose.cpp
   src/Decorations.cpp
   src/Image.cpp
+  src/IsoSurface.cpp
+  src/IsoSurfaceActor.cpp
+  src/LayerProps.cpp
   src/SceneBuilder.cpp
   src/SceneSpec.cpp
+  src/SliceActor.cpp
+  src/StreamlineActor.cpp
+  src/TrajectoryActor.cpp
+  src/VoxelActor.cpp
+  src/VoxelMesh.cpp
 )
 add_library(pvgrid::scene ALIAS pvgrid_scene)
+# Exports for other programs (`pvgrid export`, Export.h): meshes, dense volumes, cell lists.
+target_sources(pvgrid_scene PRIVATE src/ExportCells.cpp src/ExportGltf.cpp src/ExportMesh.cpp
+                                    src/ExportMeshFiles.cpp src/ExportVolume.cpp)
+target_link_libraries(pvgrid_scene PRIVATE VTK::IOXML nlohmann_json::nlohmann_json)
 target_include_directories(pvgrid_scene PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(pvgrid_scene
   PUBLIC pvgrid::core VTK::CommonCore
-  PRIVATE pvgrid_warnings VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOImage
+  PRIVATE pvgrid_warnings VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOImage VTK::FiltersCore VTK::FiltersSources
           VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingAnnotation
           VTK::RenderingFreeType VTK::InteractionStyle)
 # VTK's object factories (OpenGL2 render classes, FreeType text) must be registered in every

@@ -2,17 +2,23 @@
 
 #include <algorithm>
 
+#include "CellArrayPool.h"
+
 namespace pvgrid {
 
-void Block::reserve(int cells) {
+void Block::reserve(int cells, detail::CellArrayPool& pool) {
   if (cells <= capacity_)
     return;
-  // Grow in steps of 16 cells (64 bytes): little slack, few reallocations per sweep.
-  const int capacity = std::min(kBlockCells, (cells + 15) & ~15);
-  std::unique_ptr<float[]> values(new float[capacity]);
-  std::copy(values_.get(), values_.get() + count_, values.get());
-  values_ = std::move(values);
-  capacity_ = static_cast<std::uint16_t>(capacity);
+  // Grow in steps of 16 cells (64 bytes): little slack, and the pool recycles outgrown arrays.
+  constexpr int kGranule = detail::CellArrayPool::kGranule;
+  const int granules = (std::min(kBlockCells, cells) + kGranule - 1) / kGranule;
+  float* values = pool.allocate(granules);
+  if (values_ != nullptr) {
+    std::copy(values_, values_ + count_, values);
+    pool.release(values_, capacity_ / kGranule);
+  }
+  values_ = values;
+  capacity_ = static_cast<std::uint16_t>(granules * kGranule);
 }
 
 void Block::refreshPrefix() {

@@ -1,14 +1,16 @@
 /// \file CrispIntegrator.cpp
 /// Crisp (OctoMap-equivalent) integration: exactly insertPointCloud with default parameters,
 /// per beam origin. Phase 1 casts rays on worker threads into per-thread bit marks (miss/hit per
-/// cell); phase 2 ORs the marks and applies one update per touched cell, block by block, on the
-/// worker threads again. Both phases are independent of the split, so any thread count gives
-/// the same grid bit for bit.
+/// cell); phase 2 splits the touched blocks into one part per thread by key, ORs each part's
+/// marks on its own thread, and applies one update per touched cell, block by block, again on
+/// the worker threads (VoxelGrid::gatherMarks). Only creating new grid blocks is serial. Both
+/// phases are independent of the split, so any thread count gives the same grid bit for bit.
 
 #include <algorithm>
 #include <cstdlib>
 #include <limits>
 
+#include "CellArrayPool.h"
 #include "Dda.h"
 #include "NearFieldMarks.h"
 #include "Parallel.h"
@@ -38,10 +40,11 @@ long traceAndMark(const Eigen::Vector3f& origin, const Eigen::Vector3f& end, dou
   if (buffer.size() < bound)
     buffer.resize(2 * bound);
   VoxelKey* out = buffer.data();
+  const detail::NearFieldMarks::Cursor cursor = near.cursor();
   const long visited = detail::traceFreeCells(origin, end, resolution, inv_resolution,
                                               std::numeric_limits<double>::infinity(),
-                                              [&](const VoxelKey& key, bool) {
-                                                if (!near.mark(key))
+                                              [&out, cursor](const VoxelKey& key, bool) {
+                                                if (!cursor.mark(key))
                                                   *out++ = key;
                                               });
   const long far = out - buffer.data();
@@ -125,19 +128,19 @@ IntegrationStats VoxelGrid::integrateCrisp(const Cloud& cloud, int stop) {
     stats.skipped_beams += skipped[t];
   }
 
-  detail::SweepMarks& all = gatherMarks(threads, stats);
-  std::vector<detail::MarkBlock>& marks = all.blocks();
+  const std::vector<detail::SweepMarks*>& parts = gatherMarks(threads, stats);
   std::vector<std::size_t> hit_cells(threads, 0);
   std::vector<std::size_t> free_cells(threads, 0);
   const float l_hit = l_hit_;
   const float l_miss = l_miss_;
   const float l_min = l_min_;
   const float l_max = l_max_;
+  // Part t of the sweep's blocks is applied by thread t (one part when single-threaded).
   detail::runParallel(threads, [&](int t) {
-    std::size_t begin = 0;
-    std::size_t end = 0;
-    detail::shareOf(marks.size(), threads, t, begin, end);
-    for (std::size_t b = begin; b < end; ++b) {
+    detail::SweepMarks& part = *parts[t];
+    std::vector<detail::MarkBlock>& marks = part.blocks();
+    detail::CellArrayPool& pool = *pools_->pools[t];
+    for (std::size_t b = 0; b < marks.size(); ++b) {
       detail::MarkBlock& mark = marks[b];
       BlockMask touched = mark.miss;
       touched.unite(mark.hit);
@@ -145,7 +148,7 @@ IntegrationStats VoxelGrid::integrateCrisp(const Cloud& cloud, int stop) {
       hit_cells[t] += hits;
       free_cells[t] += touched.count() - hits;
       const BlockMask& hit = mark.hit;
-      blocks_[mark.grid_index].update(touched, [&](int offset, float l) {
+      blocks_[mark.grid_index].update(touched, pool, [&](int offset, float l) {
         // OctoMap's updateNodeLogOdds: add, then clamp.
         l += hit.test(offset) ? l_hit : l_miss;
         if (l < l_min)

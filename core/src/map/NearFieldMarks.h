@@ -45,6 +45,30 @@ class NearFieldMarks {
     return true;
   }
 
+  /// The cube's placement and bitmap as a value for the DDA loop: its fields live in registers
+  /// (a VoxelKey stored elsewhere in the loop could alias the members, forcing reloads).
+  struct Cursor {
+    /// Cell index of the cube's minimum corner.
+    VoxelKey base_cell;
+    /// The bitmap.
+    std::uint64_t* words;
+    /// As NearFieldMarks::mark.
+    bool mark(const VoxelKey& key) const {
+      const std::uint32_t ux = static_cast<std::uint32_t>(key.x - base_cell.x);
+      const std::uint32_t uy = static_cast<std::uint32_t>(key.y - base_cell.y);
+      const std::uint32_t uz = static_cast<std::uint32_t>(key.z - base_cell.z);
+      if ((ux | uy | uz) >= kCells)
+        return false;
+      const std::uint32_t line =
+          ((uz >> kBlockShift) * kBlocks + (uy >> kBlockShift)) * kBlocks + (ux >> kBlockShift);
+      const std::uint32_t bit = (ux & 7u) | ((uy & 7u) << 3) | ((uz & 7u) << 6);
+      words[line * kMaskWords + (bit >> 6)] |= std::uint64_t(1) << (bit & 63);
+      return true;
+    }
+  };
+  /// The current placement as a Cursor (valid until center() is called again).
+  Cursor cursor() { return {base_cell_, words_.data()}; }
+
   /// ORs every non-empty block of the cube into `marks` and empties the cube.
   void flushInto(SweepMarks& marks) {
     for (std::uint32_t line = 0; line < std::uint32_t(kBlocks) * kBlocks * kBlocks; ++line) {

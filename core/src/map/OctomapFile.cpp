@@ -153,6 +153,8 @@ VoxelGrid readOctomap(const std::string& path, const OctomapReadOptions& options
   const detail::OctomapFileInfo info = detail::scanOctomapFile(path, data, options.max_cells);
   std::unique_ptr<octomap::OcTree> tree = readTree(path, data, info);
   VoxelGrid grid(optionsFor(tree->getResolution(), info.min_leaf_log_odds, info.max_leaf_log_odds));
+  // Leaves come depth first, so the cells of one 8^3 block (a depth-13 subtree) arrive together.
+  detail::BlockRestorer restorer(grid);
   for (auto it = tree->begin_leafs(), end = tree->end_leafs(); it != end; ++it) {
     // A leaf at depth d is an aligned cube of s = 2^(16 - d) cells per axis; its key is the
     // cell at the cube's minimum corner plus s / 2.
@@ -165,10 +167,11 @@ VoxelGrid readOctomap(const std::string& path, const OctomapReadOptions& options
     for (int z = 0; z < edge; ++z) {
       for (int y = 0; y < edge; ++y) {
         for (int x = 0; x < edge; ++x)
-          grid.setLogOdds({first.x + x, first.y + y, first.z + z}, log_odds);
+          restorer.set({first.x + x, first.y + y, first.z + z}, log_odds);
       }
     }
   }
+  restorer.flush();
   return grid;
 }
 

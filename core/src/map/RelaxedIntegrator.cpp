@@ -10,6 +10,7 @@
 #include <cmath>
 #include <limits>
 
+#include "CellArrayPool.h"
 #include "Dda.h"
 #include "Parallel.h"
 #include "SweepMarks.h"
@@ -148,28 +149,28 @@ IntegrationStats VoxelGrid::integrateRelaxed(const Cloud& cloud, int stop,
     stats.skipped_beams += skipped[t];
   }
 
-  detail::SweepMarks& all = gatherMarks(threads, stats);
-  std::vector<detail::MarkBlock>& marks = all.blocks();
+  const std::vector<detail::SweepMarks*>& parts = gatherMarks(threads, stats);
   std::vector<std::size_t> hit_cells(threads, 0);
   std::vector<std::size_t> free_cells(threads, 0);
   const float l_hit = l_hit_;
   const float l_miss = l_miss_;
   const float l_min = l_min_;
   const float l_max = l_max_;
+  // Part t of the sweep's blocks is applied by thread t (one part when single-threaded).
   detail::runParallel(threads, [&](int t) {
-    std::size_t begin = 0;
-    std::size_t end = 0;
-    detail::shareOf(marks.size(), threads, t, begin, end);
-    for (std::size_t b = begin; b < end; ++b) {
+    detail::SweepMarks& part = *parts[t];
+    std::vector<detail::MarkBlock>& marks = part.blocks();
+    detail::CellArrayPool& pool = *pools_->pools[t];
+    for (std::size_t b = 0; b < marks.size(); ++b) {
       detail::MarkBlock& mark = marks[b];
-      const float* weight = all.weights(static_cast<std::uint32_t>(b)).weight;
+      const float* weight = part.weights(static_cast<std::uint32_t>(b)).weight;
       BlockMask touched = mark.miss;
       touched.unite(mark.hit);
       const int hits = mark.hit.count();
       hit_cells[t] += hits;
       free_cells[t] += touched.count() - hits;
       const BlockMask& missed = mark.miss;
-      blocks_[mark.grid_index].update(touched, [&](int offset, float l) {
+      blocks_[mark.grid_index].update(touched, pool, [&](int offset, float l) {
         const float w = weight[offset];
         float u = l_miss;
         if (w > 0.0f)

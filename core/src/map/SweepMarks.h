@@ -62,20 +62,25 @@ class SweepMarks {
   }
   /// ORs `other`'s marks (and takes the larger weights) into these.
   void merge(SweepMarks& other) {
-    for (std::uint32_t j = 0; j < other.blocks_.size(); ++j) {
-      const MarkBlock& src = other.blocks_[j];
-      const std::uint32_t i = indexOf(src.key);
-      MarkBlock& dst = blocks_[i];
-      dst.miss.unite(src.miss);
-      dst.hit.unite(src.hit);
-      if (with_weights_) {
-        float* w = weights_[i].weight;
-        const float* v = other.weights_[j].weight;
-        for (int c = 0; c < kBlockCells; ++c)
-          w[c] = v[c] > w[c] ? v[c] : w[c];
-      }
+    for (std::uint32_t j = 0; j < other.blocks_.size(); ++j)
+      mergeBlock(other, j);
+  }
+  /// ORs block number `j` of `other` (and its larger weights) into these.
+  void mergeBlock(SweepMarks& other, std::uint32_t j) {
+    const MarkBlock& src = other.blocks_[j];
+    const std::uint32_t i = indexOf(src.key);
+    MarkBlock& dst = blocks_[i];
+    dst.miss.unite(src.miss);
+    dst.hit.unite(src.hit);
+    if (with_weights_) {
+      float* w = weights_[i].weight;
+      const float* v = other.weights_[j].weight;
+      for (int c = 0; c < kBlockCells; ++c)
+        w[c] = v[c] > w[c] ? v[c] : w[c];
     }
   }
+  /// True when made with relaxed weights.
+  bool withWeights() const { return with_weights_; }
 
  private:
   BlockIndex index_;
@@ -86,12 +91,24 @@ class SweepMarks {
 
 class NearFieldMarks;
 
+/// The part (0 .. parts-1) block `key` belongs to when a sweep's marks are split between threads.
+inline int partOf(const BlockKey& key, int parts) {
+  return static_cast<int>((VoxelKeyHash()(key) >> 16) % static_cast<std::size_t>(parts));
+}
+
 /// Scratch kept by a VoxelGrid between sweeps (so buffers are reused).
 struct IntegrationScratch {
   IntegrationScratch();
   ~IntegrationScratch();
   /// One SweepMarks per worker thread.
   std::vector<SweepMarks> marks;
+  /// With several threads: the marks of the whole sweep, split into one part per thread by
+  /// block (partOf), each merged by its own thread.
+  std::vector<SweepMarks> merged;
+  /// buckets[s * threads + p]: indices of thread s's blocks that belong to part p.
+  std::vector<std::vector<std::uint32_t>> buckets;
+  /// The parts the apply phase works on (part t by thread t).
+  std::vector<SweepMarks*> parts;
   /// One near-field bitmap per worker thread (crisp mode).
   std::vector<NearFieldMarks> near;
 };

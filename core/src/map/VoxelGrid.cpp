@@ -2,11 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <thread>
 
 #include "BlockIndex.h"
+#include "CellArrayPool.h"
 #include "NearFieldMarks.h"
+#include "Parallel.h"
 #include "SweepMarks.h"
+#include "pvgrid/Error.h"
 #include "pvgrid/sweep/Cloud.h"
 #include "pvgrid/sweep/SensorModel.h"
 
@@ -24,6 +28,7 @@ double CellBox::volumeCells() const {
 VoxelGrid::VoxelGrid(const OccupancyOptions& options)
     : options_(options),
       index_(std::make_unique<detail::BlockIndex>()),
+      pools_(std::make_unique<detail::CellArrayPools>()),
       scratch_(std::make_unique<detail::IntegrationScratch>()) {
   options_.validate();
   inv_resolution_ = 1.0 / options_.resolution;
@@ -81,15 +86,50 @@ detail::SweepMarks& VoxelGrid::prepareMarks(int threads, bool with_weights) {
   return scratch_->marks[0];
 }
 
-detail::SweepMarks& VoxelGrid::gatherMarks(int threads, IntegrationStats& stats) {
-  detail::SweepMarks& all = scratch_->marks[0];
-  for (int t = 1; t < threads; ++t)
-    all.merge(scratch_->marks[t]);
-  for (detail::MarkBlock& mark : all.blocks())
-    mark.grid_index = findOrCreateBlock(mark.key);
-  stats.touched_blocks = all.blocks().size();
+const std::vector<detail::SweepMarks*>& VoxelGrid::gatherMarks(int threads,
+                                                               IntegrationStats& stats) {
+  detail::IntegrationScratch& s = *scratch_;
+  s.parts.clear();
+  for (int t = 0; t < threads; ++t)
+    pools_->pool(static_cast<std::size_t>(t));  // every apply thread finds its pool
+  if (threads == 1) {
+    s.parts.push_back(&s.marks[0]);
+  } else {
+    // Split the touched blocks into one part per thread (by key), merge each part on its own
+    // thread and look its blocks up in the grid (reads only); then create the missing blocks.
+    const bool with_weights = s.marks[0].withWeights();
+    s.merged.resize(static_cast<std::size_t>(threads));
+    s.buckets.resize(static_cast<std::size_t>(threads) * threads);
+    detail::runParallel(threads, [&](int t) {
+      std::vector<detail::MarkBlock>& own = s.marks[t].blocks();
+      for (int p = 0; p < threads; ++p)
+        s.buckets[t * threads + p].clear();
+      for (std::uint32_t i = 0; i < own.size(); ++i)
+        s.buckets[t * threads + detail::partOf(own[i].key, threads)].push_back(i);
+    });
+    detail::runParallel(threads, [&](int p) {
+      detail::SweepMarks& part = s.merged[p];
+      part.reset(with_weights);
+      for (int t = 0; t < threads; ++t) {
+        for (std::uint32_t i : s.buckets[t * threads + p])
+          part.mergeBlock(s.marks[t], i);
+      }
+      for (detail::MarkBlock& mark : part.blocks())
+        mark.grid_index = index_->find(mark.key);
+    });
+    for (detail::SweepMarks& part : s.merged)
+      s.parts.push_back(&part);
+  }
+  stats.touched_blocks = 0;
+  for (detail::SweepMarks* part : s.parts) {
+    for (detail::MarkBlock& mark : part->blocks()) {
+      if (threads == 1 || mark.grid_index == detail::BlockIndex::kNone)
+        mark.grid_index = findOrCreateBlock(mark.key);
+    }
+    stats.touched_blocks += part->blocks().size();
+  }
   ++sweep_count_;
-  return all;
+  return s.parts;
 }
 
 VoxelKey VoxelGrid::keyOf(const Eigen::Vector3d& p) const {
@@ -130,7 +170,27 @@ void VoxelGrid::setLogOdds(const VoxelKey& key, float log_odds) {
   Block& block = blocks_[findOrCreateBlock(blockKeyOf(key))];
   BlockMask one;
   one.set(cellOffsetInBlock(key));
-  block.update(one, [value](int, float) { return value; });
+  block.update(one, pools_->pool(0), [value](int, float) { return value; });
+}
+
+void VoxelGrid::setBlock(const BlockKey& key, const BlockMask& observed, const float* values) {
+  if (observed.none())
+    return;
+  float dense[kBlockCells];
+  int rank = 0;
+  for (int w = 0; w < kMaskWords; ++w) {
+    for (std::uint64_t bits = observed.words[w]; bits != 0; bits &= bits - 1) {
+      dense[w * 64 + __builtin_ctzll(bits)] = std::min(l_max_, std::max(l_min_, values[rank++]));
+    }
+  }
+  Block& block = blocks_[findOrCreateBlock(key)];
+  block.update(observed, pools_->pool(0), [&dense](int offset, float) { return dense[offset]; });
+}
+
+void VoxelGrid::setSweepCount(int count) {
+  if (count < 0)
+    throw InvalidArgument("sweep count must not be negative, got " + std::to_string(count));
+  sweep_count_ = count;
 }
 
 CellCounts VoxelGrid::counts() const {
@@ -174,16 +234,14 @@ std::vector<VoxelKey> VoxelGrid::cellsInProbabilityRange(double p_min, double p_
 }
 
 std::size_t VoxelGrid::memoryBytes() const {
-  std::size_t bytes = sizeof(VoxelGrid) + index_->memoryBytes() +
-                      (blocks_.capacity() - blocks_.size()) * sizeof(Block);
-  for (const Block& block : blocks_)
-    bytes += block.memoryBytes();
-  return bytes;
+  return sizeof(VoxelGrid) + index_->memoryBytes() + blocks_.capacity() * sizeof(Block) +
+         pools_->memoryBytes();
 }
 
 void VoxelGrid::clear() {
   blocks_.clear();
   index_ = std::make_unique<detail::BlockIndex>();
+  pools_ = std::make_unique<detail::CellArrayPools>();
   sweep_count_ = 0;
 }
 

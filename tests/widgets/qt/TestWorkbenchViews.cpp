@@ -1,5 +1,6 @@
 #include <QVTKOpenGLNativeWidget.h>
 #include <QApplication>
+#include <QElapsedTimer>
 #include <QSurfaceFormat>
 #include <QtTest>
 
@@ -7,11 +8,14 @@
 
 #include "TestData.h"
 #include "pvgrid/io/DatasetReader.h"
+#include "pvgrid/map/VoxelGrid.h"
+#include "pvgrid/registration/RegistrationSession.h"
 #include "pvgrid/widgets/OpenAction.h"
 #include "pvgrid/widgets/SceneView.h"
 #include "pvgrid/widgets/ScreenshotAction.h"
 #include "pvgrid/widgets/SideBySideView.h"
 #include "pvgrid/widgets/StepperPanel.h"
+#include "pvgrid/widgets/ThresholdPanel.h"
 #include "pvgrid/widgets/WorkbenchSession.h"
 
 using namespace pvgrid;
@@ -25,23 +29,47 @@ class TestWorkbenchViews : public QObject {
   std::unique_ptr<WorkbenchSession> session_;
   std::unique_ptr<SideBySideView> views_;
   std::unique_ptr<StepperPanel> stepper_;
+  std::unique_ptr<ThresholdPanel> threshold_;
   Dataset reference_;
+
+  /// Options of the test's registration: 10 cm keeps the suite quick on 2 cores.
+  static RegistrationOptions testOptions() {
+    RegistrationOptions options;
+    options.occupancy.resolution = 0.10;
+    options.evaluate_accuracy = false;
+    return options;
+  }
+
+  /// Cells of `grid` with p in `range` (the rule the map view draws by).
+  static std::size_t cellsIn(const VoxelGrid& grid, const ProbabilityRange& range) {
+    std::size_t n = 0;
+    grid.forEachCell([&](const VoxelKey&, float l) {
+      if (range.contains(probabilityOf(l, grid.options().tau)))
+        ++n;
+    });
+    return n;
+  }
 
  private slots:
   void initTestCase() {
     reference_ = loadDataset(sample_.toStdString());
     session_ = std::make_unique<WorkbenchSession>();
+    session_->setRegistrationOptions(testOptions());
     views_ = std::make_unique<SideBySideView>(*session_);
+    threshold_ = std::make_unique<ThresholdPanel>(*session_, *views_);
     views_->resize(800, 400);
     views_->show();
     stepper_ = std::make_unique<StepperPanel>(*session_);
     QVERIFY(QTest::qWaitForWindowExposed(views_.get()));
   }
 
-  void openingTheSampleShowsItsLastStep() {
+  void openingTheSampleRegistersEveryStepFollowingIt() {
     QCOMPARE(OpenAction::openBlocking(*session_, sample_), QString());
     QCOMPARE(session_->stepCount(), static_cast<int>(reference_.stops.size()));
+    session_->runner().waitForFinished();
+    QCOMPARE(session_->completedSteps(), session_->stepCount());
     QCOMPARE(session_->currentStep(), session_->stepCount() - 1);
+    QCOMPARE(session_->result(0)->record.filter, std::string("rbf"));
   }
 
   void steppingShowsThatStopsCloud() {
@@ -57,12 +85,78 @@ class TestWorkbenchViews : public QObject {
     QCOMPARE(views_->cloudView().pointCount(), reference_.stopCloud(1).hitCount());
   }
 
-  void mapViewHoldsEveryStopUpToTheCurrentOne() {
+  void mapViewShowsTheOccupiedCellsOfTheMapAfterTheStep() {
     session_->setCurrentStep(3);
-    std::size_t expected = 0;
-    for (int k = 0; k <= 3; ++k)
-      expected += reference_.stopCloud(k).hitCount();
-    QCOMPARE(views_->mapView().pointCount(), expected);
+    const VoxelGrid& map = *session_->mapAfter(3);
+    QCOMPARE(views_->shownCellCount(), map.counts().occupied);
+    QVERIFY(map.counts().occupied > 1000);
+    QVERIFY(map.counts().observed() < session_->mapAfter(7)->counts().observed());
+  }
+
+  void scrubbingBackGivesTheCellsOfAFreshRunToThatStep() {
+    session_->setCurrentStep(7);
+    session_->setCurrentStep(2);
+    RegistrationSession fresh(std::make_shared<const Dataset>(reference_), testOptions());
+    fresh.runTo(2);
+    const VoxelGrid& expected = fresh.currentMap();
+    const VoxelGrid& shown = *session_->mapAfter(2);
+    QCOMPARE(shown.counts().occupied, expected.counts().occupied);
+    QCOMPARE(shown.counts().free, expected.counts().free);
+    std::size_t differing = 0;
+    expected.forEachCell([&](const VoxelKey& key, float l) {
+      if (shown.cell(key).log_odds != l)
+        ++differing;
+    });
+    QCOMPARE(differing, std::size_t(0));
+  }
+
+  void thresholdChangesTheShownCellsToTheCoresCount() {
+    session_->setCurrentStep(5);
+    const VoxelGrid& map = *session_->mapAfter(5);
+    ProbabilityRange range;
+    range.min = 0.7;
+    range.max = 1.0;
+    threshold_->setRange(range.min, range.max);
+    QCOMPARE(views_->shownCellCount(), cellsIn(map, range));
+    range.min = 0.0;
+    range.max = 0.3;
+    threshold_->setRange(range.min, range.max);
+    QCOMPARE(views_->shownCellCount(), cellsIn(map, range));
+    QVERIFY(views_->shownCellCount() > map.counts().occupied);
+    threshold_->setRange(0.5, 1.0);
+    QCOMPARE(views_->shownCellCount(), map.counts().occupied);
+  }
+
+  void rerunFromAStepReplacesTheLaterSteps() {
+    RegistrationOptions odometry = testOptions();
+    odometry.filter = "odometry";
+    session_->setRegistrationOptions(odometry);
+    session_->setCurrentStep(4);
+    session_->rerunFrom(4);
+    session_->runner().waitForFinished();
+    QCOMPARE(session_->completedSteps(), session_->stepCount());
+    QCOMPARE(session_->result(3)->record.filter, std::string("rbf"));
+    QCOMPARE(session_->result(4)->record.filter, std::string("odometry"));
+    QCOMPARE(session_->result(7)->record.filter, std::string("odometry"));
+    session_->setRegistrationOptions(testOptions());
+  }
+
+  void cancelStopsARunWithinASecondAndKeepsTheCompletedSteps() {
+    session_->rerunFrom(0);
+    QTRY_VERIFY_WITH_TIMEOUT(session_->completedSteps() >= 1, 60000);
+    QElapsedTimer timer;
+    timer.start();
+    session_->runner().cancel();
+    session_->runner().waitForFinished();
+    QVERIFY2(timer.elapsed() < 1000, "cancel stops the run within a second");
+    const int done = session_->completedSteps();
+    QVERIFY(done >= 1);
+    for (int k = 0; k < done; ++k)
+      QVERIFY(session_->mapAfter(k) != nullptr);
+    QVERIFY(session_->mapAfter(done) == nullptr);
+    session_->rerunFrom(done);
+    session_->runner().waitForFinished();
+    QCOMPARE(session_->completedSteps(), session_->stepCount());
   }
 
   void steppingStaysInsideTheTimeline() {

@@ -3,6 +3,7 @@
 #include <QHBoxLayout>
 #include <QSplitter>
 
+#include "pvgrid/map/VoxelGrid.h"
 #include "pvgrid/widgets/SceneView.h"
 #include "pvgrid/widgets/WorkbenchSession.h"
 
@@ -36,6 +37,26 @@ SideBySideView::SideBySideView(WorkbenchSession& session, QWidget* parent)
           [this](int step) { showStep(step, false); });
 }
 
+void SideBySideView::setThreshold(const ProbabilityRange& range) {
+  range_ = range;
+  refresh();
+}
+
+void SideBySideView::setContextVisible(bool free, bool unknown) {
+  show_free_ = free;
+  show_unknown_ = unknown;
+  refresh();
+}
+
+void SideBySideView::setMaxHeight(std::optional<double> max_z) {
+  max_z_ = max_z;
+  refresh();
+}
+
+void SideBySideView::refresh() {
+  showStep(session_.currentStep(), false);
+}
+
 void SideBySideView::setCamerasLinked(bool linked) {
   if (linked == linked_)
     return;
@@ -56,6 +77,15 @@ SceneSpec SideBySideView::cloudScene(int step) const {
     return spec;
   CloudLayer layer;
   layer.cloud = session_.stopCloudWorld(step);
+  if (max_z_) {
+    auto clipped = std::make_shared<Cloud>();
+    const Cloud& all = *layer.cloud;
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      if (all.points[i].z() <= *max_z_)
+        clipped->add(all.points[i], all.origins[i], all.kinds[i]);
+    }
+    layer.cloud = clipped;
+  }
   layer.color_by = ColorBy::Height;
   layer.name = "height";
   spec.clouds.push_back(layer);
@@ -67,6 +97,18 @@ SceneSpec SideBySideView::mapScene(int step) const {
   SceneSpec spec;
   if (step < 0 || step >= session_.stepCount())
     return spec;
+  if (auto map = session_.mapAfter(step)) {
+    VoxelLayer layer;
+    layer.grid = map;
+    layer.range = range_;
+    layer.max_z = max_z_;
+    layer.show_free = show_free_;
+    layer.show_unknown = show_unknown_;
+    spec.voxels.push_back(layer);
+    const StepRecord& record = session_.result(step)->record;
+    spec.title = "map after step " + std::to_string(step) + " (" + record.filter + ")";
+    return spec;
+  }
   auto merged = std::make_shared<Cloud>();
   for (int k = 0; k <= step; ++k)
     merged->append(*session_.stopCloudWorld(k), k);
@@ -76,13 +118,24 @@ SceneSpec SideBySideView::mapScene(int step) const {
   layer.name = "stop";
   layer.point_size = 1.5;
   spec.clouds.push_back(layer);
-  spec.title = "after step " + std::to_string(step) + ": stops 0-" + std::to_string(step);
+  spec.title = "registering... stops 0-" + std::to_string(step) + " at odometry";
   return spec;
 }
 
 void SideBySideView::showStep(int step, bool refit) {
   cloud_view_->showScene(cloudScene(step), refit);
-  map_view_->showScene(mapScene(step), refit);
+  const SceneSpec map_scene = mapScene(step);
+  shown_cells_ = 0;
+  if (!map_scene.voxels.empty()) {
+    map_scene.voxels.front().grid->forEachCell([&](const VoxelKey& key, float log_odds) {
+      const VoxelGrid& grid = *map_scene.voxels.front().grid;
+      if (max_z_ && grid.centerOf(key).z() > *max_z_)
+        return;
+      if (range_.contains(probabilityOf(log_odds, grid.options().tau)))
+        ++shown_cells_;
+    });
+  }
+  map_view_->showScene(map_scene, refit);
 }
 
 }  // namespace pvgrid::widgets

@@ -4,19 +4,29 @@
 
 namespace pvgrid::widgets {
 
-WorkbenchSession::WorkbenchSession(QObject* parent) : QObject(parent) {}
+WorkbenchSession::WorkbenchSession(QObject* parent)
+    : QObject(parent), runner_(new RegistrationRunner(this)) {
+  connect(runner_, &RegistrationRunner::stepFinished, this, &WorkbenchSession::onStepFinished);
+  connect(runner_, &RegistrationRunner::finished, this, &WorkbenchSession::registrationFinished);
+  connect(runner_, &RegistrationRunner::failed, this, &WorkbenchSession::registrationFailed);
+}
 
 WorkbenchSession::~WorkbenchSession() = default;
 
 void WorkbenchSession::setDataset(std::shared_ptr<const Dataset> dataset, const QString& path) {
+  runner_->cancel();
+  runner_->waitForFinished();
   dataset_ = std::move(dataset);
   path_ = path;
   const std::size_t n = dataset_ ? dataset_->stops.size() : 0;
+  results_.clear();
   raw_clouds_.assign(n, nullptr);
-  world_clouds_.assign(n, nullptr);
-  step_ = static_cast<int>(n) - 1;
+  odometry_clouds_.assign(n, nullptr);
+  step_ = n ? 0 : -1;
   emit datasetChanged();
   emit stepChanged(step_);
+  if (dataset_ && n)
+    runner_->start(dataset_, options_);
 }
 
 int WorkbenchSession::stepCount() const {
@@ -33,6 +43,15 @@ void WorkbenchSession::setCurrentStep(int k) {
   emit stepChanged(step_);
 }
 
+const StepResult* WorkbenchSession::result(int k) const {
+  return k >= 0 && k < completedSteps() ? &results_[k] : nullptr;
+}
+
+std::shared_ptr<const VoxelGrid> WorkbenchSession::mapAfter(int k) const {
+  const StepResult* r = result(k);
+  return r ? r->map : nullptr;
+}
+
 std::shared_ptr<const Cloud> WorkbenchSession::stopCloudRaw(int k) const {
   if (k < 0 || k >= stepCount())
     return nullptr;
@@ -45,17 +64,49 @@ std::shared_ptr<const Cloud> WorkbenchSession::stopCloudRaw(int k) const {
 std::shared_ptr<const Cloud> WorkbenchSession::stopCloudWorld(int k) const {
   if (k < 0 || k >= stepCount())
     return nullptr;
-  auto& cached = world_clouds_[k];
+  if (const StepResult* r = result(k))
+    return r->world_cloud;
+  auto& cached = odometry_clouds_[k];
   if (!cached) {
-    Cloud world = stopCloudRaw(k)->transformed(stopPose(k));
-    world.stop_indices.assign(world.size(), k);
-    cached = std::make_shared<const Cloud>(std::move(world));
+    cached = std::make_shared<const Cloud>(stopCloudRaw(k)->transformed(dataset_->odometryPose(k)));
   }
   return cached;
 }
 
 Pose WorkbenchSession::stopPose(int k) const {
+  if (const StepResult* r = result(k))
+    return r->record.posterior.mean;
   return dataset_->odometryPose(k);
+}
+
+void WorkbenchSession::rerunFrom(int k) {
+  if (!dataset_)
+    return;
+  k = std::clamp(k, 0, completedSteps());
+  runner_->cancel();
+  runner_->waitForFinished();
+  results_.resize(std::min<std::size_t>(results_.size(), k));
+  if (results_.empty()) {
+    runner_->start(dataset_, options_);
+  } else {
+    runner_->rerunFrom(k, options_);
+  }
+  emit stepChanged(step_);
+}
+
+void WorkbenchSession::onStepFinished(const StepResult& result) {
+  if (result.step != completedSteps())
+    return;
+  results_.push_back(result);
+  emit stepCompleted(result.step);
+  // Follow the registration while the user watches its newest step.
+  if (step_ == result.step - 1 || step_ == result.step) {
+    if (step_ == result.step) {
+      emit stepChanged(step_);
+    } else {
+      setCurrentStep(result.step);
+    }
+  }
 }
 
 }  // namespace pvgrid::widgets

@@ -30,13 +30,22 @@ Eigen::Vector3d viewUp(CameraPreset preset) {
 }
 
 void fitCamera(vtkCamera& camera, CameraPreset preset, const Aabb& bounds, double aspect) {
+  fitCameraAlong(camera, viewDirection(preset), viewUp(preset), bounds, aspect, false);
+}
+
+void fitCameraAlong(vtkCamera& camera, const Eigen::Vector3d& direction,
+                    const Eigen::Vector3d& up_hint, const Aabb& bounds, double aspect,
+                    bool parallel) {
   Aabb box = bounds;
   if (box.isEmpty()) {
     box.extend(Eigen::Vector3d(-0.5, -0.5, -0.5));
     box.extend(Eigen::Vector3d(0.5, 0.5, 0.5));
   }
-  const Eigen::Vector3d d = viewDirection(preset);
-  const Eigen::Vector3d up = viewUp(preset);
+  const Eigen::Vector3d d = direction.normalized();
+  Eigen::Vector3d up = up_hint - up_hint.dot(d) * d;
+  if (up.norm() < 1e-9)
+    up = d.unitOrthogonal();
+  up.normalize();
   const Eigen::Vector3d right = d.cross(up);
   const Eigen::Vector3d centre = 0.5 * (box.min + box.max);
   // Half extents of the box seen from the camera and along the view direction.
@@ -60,6 +69,8 @@ void fitCamera(vtkCamera& camera, CameraPreset preset, const Aabb& bounds, doubl
   const double distance = needed_half / tan_half + half_depth;
   const Eigen::Vector3d position = centre - distance * d;
 
+  camera.SetParallelProjection(parallel ? 1 : 0);
+  camera.SetParallelScale(needed_half);
   camera.SetViewAngle(kViewAngleDeg);
   camera.SetFocalPoint(centre.x(), centre.y(), centre.z());
   camera.SetPosition(position.x(), position.y(), position.z());

@@ -78,6 +78,8 @@ vtkSmartPointer<vtkProp> buildScalarBar(const ScalarColoring& coloring, Backgrou
   bar->SetMaximumNumberOfColors(entries);
   bar->UnconstrainedFontSizeOn();
   bar->SetBarRatio(0.25);
+  // Room between the title and the top label, so that a title's descenders ("p") stay clear.
+  bar->SetVerticalTitleSeparation(std::max(2, font_size / 3));
   bar->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
   bar->GetPositionCoordinate()->SetValue(0.88, 0.12);
   bar->SetWidth(0.1);

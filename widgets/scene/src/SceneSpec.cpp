@@ -73,6 +73,33 @@ Background parseBackground(const std::string& name) {
   throw InvalidArgument("unknown background '" + name + "' (valid: white, dark)");
 }
 
+ProbabilityRange parseProbabilityRange(const std::string& text) {
+  const auto bad = [&] {
+    return InvalidArgument(
+        "a probability range must be P_MIN:P_MAX with 0 <= P_MIN <= P_MAX <= 1, got '" + text +
+        "'");
+  };
+  const auto colon = text.find(':');
+  if (colon == std::string::npos)
+    throw bad();
+  const auto number = [&](const std::string& s) {
+    if (s.empty())
+      throw bad();
+    char* end = nullptr;
+    const double v = std::strtod(s.c_str(), &end);
+    if (end != s.c_str() + s.size() || !(v >= 0.0 && v <= 1.0))
+      throw bad();
+    return v;
+  };
+  ProbabilityRange range;
+  range.min = number(text.substr(0, colon));
+  range.max = number(text.substr(colon + 1));
+  range.min_exclusive = false;
+  if (range.min > range.max)
+    throw bad();
+  return range;
+}
+
 void parseImageSize(const std::string& text, int& width, int& height) {
   const std::string n = lowered(text);
   const auto x = n.find('x');

@@ -1,15 +1,19 @@
 #pragma once
 /// \file Block.h
 /// One 8x8x8 block of the voxel grid, stored compactly: a 512-bit "observed" mask and the float
-/// log-odds of the observed cells only, in cell-offset order. Unknown cells cost one bit.
+/// log-odds of the observed cells only, in cell-offset order. Unknown cells cost one bit. The
+/// cell arrays live in the grid's pools (chunks of 64-byte multiples, no malloc per block).
 
 #include <cstddef>
 #include <cstdint>
-#include <memory>
 
 #include "pvgrid/map/VoxelKey.h"
 
 namespace pvgrid {
+
+namespace detail {
+class CellArrayPool;
+}  // namespace detail
 
 /// Number of 64-bit words of a per-block cell mask.
 inline constexpr int kMaskWords = kBlockCells / 64;
@@ -51,6 +55,8 @@ class Block {
   explicit Block(const BlockKey& key = {}) : key_(key) {}
   Block(Block&&) noexcept = default;
   Block& operator=(Block&&) noexcept = default;
+  Block(const Block&) = delete;
+  Block& operator=(const Block&) = delete;
 
   /// Index of the block (cell index / 8, rounded down).
   const BlockKey& key() const { return key_; }
@@ -63,8 +69,8 @@ class Block {
   /// Log-odds of an observed cell (undefined for an unknown one).
   float logOdds(int offset) const { return values_[rankOf(offset)]; }
   /// Log-odds of the observed cells in offset order.
-  const float* values() const { return values_.get(); }
-  /// Heap and object bytes of this block.
+  const float* values() const { return values_; }
+  /// Object bytes plus the bytes of its cell array (the array lives in the grid's pool).
   std::size_t memoryBytes() const { return sizeof(Block) + sizeof(float) * capacity_; }
 
   /// Calls f(offset, log_odds) for each observed cell in offset order.
@@ -79,9 +85,10 @@ class Block {
   }
 
   /// Updates the cells of `touched`: each gets L' = update(offset, L), where L is its current
-  /// log-odds or 0 when it was unknown; afterwards all of them are observed.
+  /// log-odds or 0 when it was unknown; afterwards all of them are observed. A larger cell array
+  /// is taken from `pool` (the old one is returned to it).
   template <class Update>
-  void update(const BlockMask& touched, Update&& update);
+  void update(const BlockMask& touched, detail::CellArrayPool& pool, Update&& update);
 
  private:
   int rankOf(int offset) const {
@@ -89,7 +96,7 @@ class Block {
     const std::uint64_t below = (std::uint64_t(1) << (offset & 63)) - 1;
     return prefix_[w] + __builtin_popcountll(observed_.words[w] & below);
   }
-  void reserve(int cells);
+  void reserve(int cells, detail::CellArrayPool& pool);
   void refreshPrefix();
 
   BlockKey key_;
@@ -97,19 +104,19 @@ class Block {
   std::uint16_t capacity_ = 0;
   std::uint16_t prefix_[kMaskWords] = {};
   BlockMask observed_;
-  std::unique_ptr<float[]> values_;
+  float* values_ = nullptr;
 };
 
 template <class Update>
-void Block::update(const BlockMask& touched, Update&& update) {
+void Block::update(const BlockMask& touched, detail::CellArrayPool& pool, Update&& update) {
   BlockMask merged = observed_;
   merged.unite(touched);
   const int new_count = merged.count();
-  reserve(new_count);
+  reserve(new_count, pool);
   // Merge in place from the back: a cell's new position is never before its old one.
   int src = count_ - 1;
   int dst = new_count - 1;
-  float* v = values_.get();
+  float* v = values_;
   for (int w = kMaskWords - 1; w >= 0; --w) {
     const std::uint64_t old_bits = observed_.words[w];
     const std::uint64_t hit_bits = touched.words[w];

@@ -22,6 +22,7 @@ struct SensorModel;
 namespace detail {
 class BlockIndex;
 class SweepMarks;
+struct CellArrayPools;
 struct IntegrationScratch;
 }  // namespace detail
 
@@ -126,6 +127,14 @@ class VoxelGrid {
   }
   /// Sets a cell's log-odds (clamped) and marks it observed, e.g. when loading a map.
   void setLogOdds(const VoxelKey& key, float log_odds);
+  /// Sets the cells `observed` of block `key` to `values` (one per set bit, in offset order),
+  /// each clamped to the clamping bounds, and marks them observed; the block's other cells keep
+  /// what they held. Creates the block. O(512) per call, the bulk path of map loading (setLogOdds
+  /// per cell costs O(cells) each).
+  void setBlock(const BlockKey& key, const BlockMask& observed, const float* values);
+  /// Sets the number of sweeps integrated so far (restoring a saved map); throws InvalidArgument
+  /// when negative.
+  void setSweepCount(int count);
 
   /// Occupied and free cell counts.
   CellCounts counts() const;
@@ -149,7 +158,7 @@ class VoxelGrid {
   const std::vector<Block>& blocks() const { return blocks_; }
   /// The block with key `key`, or nullptr.
   const Block* findBlock(const BlockKey& key) const;
-  /// Bytes held by the grid: blocks, their cell arrays and the hash index.
+  /// Bytes held by the grid: blocks, the pools of their cell arrays and the hash index.
   std::size_t memoryBytes() const;
   /// Number of integrate() calls so far.
   int sweepCount() const { return sweep_count_; }
@@ -161,7 +170,7 @@ class VoxelGrid {
   IntegrationStats integrateRelaxed(const Cloud& cloud, int stop, const SensorModel& sensor);
   std::uint32_t findOrCreateBlock(const BlockKey& key);
   detail::SweepMarks& prepareMarks(int threads, bool with_weights);
-  detail::SweepMarks& gatherMarks(int threads, IntegrationStats& stats);
+  const std::vector<detail::SweepMarks*>& gatherMarks(int threads, IntegrationStats& stats);
   int threadCount(std::size_t beams) const;
 
   OccupancyOptions options_;
@@ -174,6 +183,7 @@ class VoxelGrid {
   int sweep_count_ = 0;
   std::vector<Block> blocks_;
   std::unique_ptr<detail::BlockIndex> index_;
+  std::unique_ptr<detail::CellArrayPools> pools_;
   std::unique_ptr<detail::IntegrationScratch> scratch_;
 };
 

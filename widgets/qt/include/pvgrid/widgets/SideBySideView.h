@@ -5,6 +5,8 @@
 
 #include <QWidget>
 
+#include <optional>
+
 #include "pvgrid/scene/SceneSpec.h"
 
 namespace pvgrid::widgets {
@@ -30,8 +32,22 @@ class SideBySideView : public QWidget {
   void setCameraPreset(CameraPreset preset);
   /// The scene the left view shows for step k.
   SceneSpec cloudScene(int step) const;
-  /// The scene the right view shows for step k.
+  /// The scene the right view shows for step k: the voxel map after step k once registered,
+  /// the stops' clouds at their odometry poses until then.
   SceneSpec mapScene(int step) const;
+
+  /// The cells the map view draws: p in `range` (default (0.5, 1], occupied).
+  void setThreshold(const ProbabilityRange& range);
+  /// The threshold range.
+  const ProbabilityRange& threshold() const { return range_; }
+  /// Shows free and unknown space as translucent hulls around the selection.
+  void setContextVisible(bool free, bool unknown);
+  /// Hides cells and points above this height (metres; none: all), e.g. a room's ceiling.
+  void setMaxHeight(std::optional<double> max_z);
+  /// Cells of the map after the current step that the map view draws (threshold and height).
+  std::size_t shownCellCount() const { return shown_cells_; }
+  /// Shows the current step again (after an option changed).
+  void refresh();
 
  private:
   void showStep(int step, bool refit);
@@ -40,6 +56,11 @@ class SideBySideView : public QWidget {
   SceneView* cloud_view_ = nullptr;
   SceneView* map_view_ = nullptr;
   bool linked_ = true;
+  ProbabilityRange range_;
+  bool show_free_ = false;
+  bool show_unknown_ = false;
+  std::optional<double> max_z_;
+  std::size_t shown_cells_ = 0;
 };
 
 }  // namespace pvgrid::widgets

@@ -1,14 +1,19 @@
 #pragma once
 /// \file SceneSpec.h
-/// What a picture shows, without any VTK type: the layers of one viewport (clouds now; voxels,
-/// slices, iso-surfaces and trajectories later), the camera, and the render options. Shared by
-/// `pvgrid render`, the tests and the GUI.
+/// What a picture shows, without any VTK type: the layers of one viewport (clouds, voxels,
+/// gradient arrows, streamlines, path previews, slices, iso-surfaces, trajectories), the camera,
+/// and the render options. Shared by `pvgrid render`, the tests and the GUI.
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "pvgrid/scene/ColorMap.h"
+#include "pvgrid/scene/MapLayers.h"
+#include "pvgrid/scene/TrajectoryLayer.h"
 #include "pvgrid/sweep/Cloud.h"
 
 namespace pvgrid {
@@ -55,12 +60,39 @@ struct CloudLayer {
   std::string name = "cloud";
 };
 
-/// One viewport: its layers, camera and decorations.
+/// A camera direction of its own (instead of a preset), e.g. looking at a slice along its normal.
+struct ViewDirection {
+  /// Direction the camera looks along (any length > 0).
+  Eigen::Vector3d direction = -Eigen::Vector3d::UnitZ();
+  /// Up on screen (not parallel to direction).
+  Eigen::Vector3d up = Eigen::Vector3d::UnitY();
+};
+
+/// One viewport: its layers, camera and decorations. The scalar bar shows the first coloured
+/// layer in this order: voxels, slices, iso-surfaces (by height), arrows, clouds.
 struct SceneSpec {
-  /// Point cloud layers (the first one with a scalar gives the scalar bar).
+  /// Point cloud layers.
   std::vector<CloudLayer> clouds;
+  /// Voxel layers (exposed faces of the selected cells).
+  std::vector<VoxelLayer> voxels;
+  /// Gradient arrow layers.
+  std::vector<ArrowLayer> arrows;
+  /// Streamline layers.
+  std::vector<StreamlineLayer> streamlines;
+  /// Path preview layers.
+  std::vector<PathLayer> paths;
+  /// Slice layers.
+  std::vector<SliceLayer> slices;
+  /// Iso-surface layers.
+  std::vector<IsoSurfaceLayer> iso_surfaces;
+  /// Trajectory layers.
+  std::vector<TrajectoryLayer> trajectories;
   /// Camera preset; the camera is fitted to the bounds of all layers.
   CameraPreset camera = CameraPreset::Iso;
+  /// Overrides `camera` with a direction of its own.
+  std::optional<ViewDirection> view;
+  /// Parallel (orthographic) projection instead of perspective, e.g. for a 2D slice.
+  bool parallel_projection = false;
   /// Title drawn in the top-left corner (empty: none).
   std::string title;
   /// Draw a scalar bar for the first layer's colouring.

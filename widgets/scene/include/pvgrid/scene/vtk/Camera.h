@@ -20,4 +20,9 @@ Eigen::Vector3d viewUp(CameraPreset preset);
 /// and the axes note). An empty box is treated as the unit cube at the origin.
 void fitCamera(vtkCamera& camera, CameraPreset preset, const Aabb& bounds, double aspect);
 
+/// As fitCamera, looking along `direction` with `up` on screen (made perpendicular to it); with
+/// `parallel` an orthographic projection whose scale fits the box with the same margin.
+void fitCameraAlong(vtkCamera& camera, const Eigen::Vector3d& direction, const Eigen::Vector3d& up,
+                    const Aabb& bounds, double aspect, bool parallel = false);
+
 }  // namespace pvgrid

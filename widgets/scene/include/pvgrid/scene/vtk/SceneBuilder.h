@@ -15,6 +15,10 @@ namespace pvgrid {
 struct SceneSummary {
   /// Points drawn over all cloud layers.
   std::size_t points = 0;
+  /// Voxel cells drawn over all voxel layers.
+  std::size_t voxel_cells = 0;
+  /// Exposed faces drawn for them.
+  std::size_t voxel_faces = 0;
   /// World bounds of everything drawn.
   Aabb bounds;
 };
@@ -31,7 +35,9 @@ class SceneBuilder {
   SceneSummary populate(vtkRenderer& renderer, const SceneSpec& spec, int viewport_width,
                         int viewport_height) const;
 
-  /// World bounds of the drawable content of `spec` (Hit points of every layer).
+  /// World bounds of the drawable content of `spec` from the layers' data (Hit points, metric
+  /// bounds of the grids below their height limits, slice quads, volumes, arrow, line, path and
+  /// trajectory points), without building anything.
   static Aabb bounds(const SceneSpec& spec);
 
  private:

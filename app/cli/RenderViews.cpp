@@ -1,0 +1,312 @@
+#include "RenderViews.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "CommandLine.h"
+#include "RenderInput.h"
+#include "pvgrid/Error.h"
+#include "pvgrid/analysis/DenseVolume.h"
+#include "pvgrid/analysis/Gradient.h"
+#include "pvgrid/analysis/GradientArrows.h"
+#include "pvgrid/analysis/PathPreview.h"
+#include "pvgrid/analysis/Streamline.h"
+
+namespace pvgrid::cli {
+namespace {
+
+/// Dense volumes of the map views are refused beyond this many cells (256 MiB of floats).
+constexpr std::size_t kMaxDenseCells = std::size_t(64) << 20;
+/// Streamlines of the gradient view: at most this many seeds.
+constexpr std::size_t kMaxSeeds = 32;
+
+std::string fixed(double value, int digits = 2) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*f", digits, value);
+  return text;
+}
+
+std::string rangeText(const ProbabilityRange& range) {
+  return std::string(range.min_exclusive ? "(" : "[") + fixed(range.min) + ", " + fixed(range.max) +
+         "]";
+}
+
+const VoxelGrid& mapOf(const ViewData& data, const char* view) {
+  if (!data.map)
+    throw InvalidArgument(std::string("view '") + view + "' needs a voxel grid");
+  return *data.map;
+}
+
+/// The cells of the map's bounds, cut at the height limit.
+CellBox clippedBounds(const VoxelGrid& grid, const std::optional<double>& clip_z) {
+  CellBox box = grid.bounds();
+  if (!box.isEmpty() && clip_z) {
+    const double top = std::floor(*clip_z / grid.resolution() - 0.5);
+    box.max.z =
+        static_cast<std::int32_t>(std::max<double>(box.min.z, std::min<double>(box.max.z, top)));
+  }
+  return box;
+}
+
+/// The dense volume of the (clipped) map, padded by one unknown cell on every side.
+std::shared_ptr<DenseVolume> denseVolumeOf(const VoxelGrid& grid, const ViewOptions& options) {
+  DenseExportOptions dense;
+  dense.padding_cells = 1;
+  dense.max_cells = kMaxDenseCells;
+  return std::make_shared<DenseVolume>(
+      exportDenseVolume(grid, clippedBounds(grid, options.clip_z), dense));
+}
+
+ColorMapName mapOr(const ViewOptions& options) {
+  return options.color_map.value_or(ColorMapName::Viridis);
+}
+
+/// The voxels as grey context for the gradient and trajectory views.
+VoxelLayer contextVoxels(const ViewData& data, const ViewOptions& options, double opacity) {
+  VoxelLayer layer;
+  layer.grid = data.map;
+  layer.range = options.threshold;
+  layer.max_z = options.clip_z;
+  layer.flat = true;
+  layer.opacity = opacity;
+  return layer;
+}
+
+SceneSpec cloudScene(const ViewData& data, const ViewOptions& options) {
+  auto merged = std::make_shared<Cloud>();
+  for (const std::size_t k : data.stops) {
+    Cloud world = data.dataset->stopCloud(k).transformed(data.poses.at(k));
+    if (options.clip_z) {
+      Cloud kept;
+      const bool with_intensity = world.intensities.size() == world.size();
+      for (std::size_t i = 0; i < world.size(); ++i) {
+        if (world.points[i].z() <= *options.clip_z) {
+          kept.add(world.points[i], world.origins[i], world.kinds[i],
+                   with_intensity ? world.intensities[i] : 0.0f, with_intensity);
+        }
+      }
+      world = std::move(kept);
+    }
+    merged->append(world, static_cast<int>(k));
+  }
+  CloudLayer layer;
+  layer.cloud = merged;
+  layer.color_map = mapOr(options);
+  layer.color_by =
+      options.color_by.value_or(data.stops.size() > 1 ? ColorBy::Stop : ColorBy::Height);
+  layer.point_size = options.point_size;
+  SceneSpec scene;
+  scene.clouds.push_back(layer);
+  scene.title = "cloud: " + data.subject;
+  return scene;
+}
+
+SlicePlane defaultSlicePlane(const VoxelGrid& grid, const ViewOptions& options) {
+  SlicePlane plane;
+  const Aabb box = metricBoundsOf(clippedBounds(grid, options.clip_z), grid.resolution());
+  if (!box.isEmpty())
+    plane.point = 0.5 * (box.min + box.max);
+  return plane;
+}
+
+std::shared_ptr<SliceImage> sliceOf(const VoxelGrid& grid, const ViewOptions& options) {
+  const SlicePlane plane = options.slice.value_or(defaultSlicePlane(grid, options));
+  return std::make_shared<SliceImage>(sliceGrid(grid, plane));
+}
+
+std::string planeText(const ViewOptions& options, const SliceImage& slice) {
+  const Eigen::Vector3d& n = slice.basis.n;
+  const Eigen::Vector3d p = options.slice ? options.slice->point : slice.origin;
+  for (int axis = 0; axis < 3; ++axis) {
+    if (std::abs(std::abs(n[axis]) - 1.0) < 1e-9)
+      return std::string(1, "xyz"[axis]) + " = " + fixed(p[axis]) + " m";
+  }
+  return "through (" + fixed(p.x()) + ", " + fixed(p.y()) + ", " + fixed(p.z()) + "), normal (" +
+         fixed(n.x()) + ", " + fixed(n.y()) + ", " + fixed(n.z()) + ")";
+}
+
+SceneSpec voxelScene(const ViewData& data, const ViewOptions& options) {
+  VoxelLayer layer;
+  layer.grid = data.map;
+  mapOf(data, "voxels");
+  layer.range = options.threshold;
+  layer.color_map = mapOr(options);
+  layer.max_z = options.clip_z;
+  SceneSpec scene;
+  scene.voxels.push_back(layer);
+  if (options.slice) {
+    SliceLayer slice;
+    slice.slice = sliceOf(*data.map, options);
+    slice.color_map = layer.color_map;
+    scene.slices.push_back(slice);
+  }
+  scene.title = "voxels p in " + rangeText(options.threshold) + ": " + data.subject;
+  return scene;
+}
+
+SceneSpec sliceScene(const ViewData& data, const ViewOptions& options) {
+  const VoxelGrid& grid = mapOf(data, "slice");
+  SliceLayer layer;
+  layer.slice = sliceOf(grid, options);
+  layer.color_map = mapOr(options);
+  layer.unknown_transparent = false;
+  SceneSpec scene;
+  scene.slices.push_back(layer);
+  const PlaneBasis& basis = layer.slice->basis;
+  scene.view = ViewDirection{-basis.n, basis.v};
+  scene.parallel_projection = true;
+  scene.show_axes = false;
+  scene.title = "slice " + planeText(options, *layer.slice) + " (grey: unknown): " + data.subject;
+  return scene;
+}
+
+SceneSpec isoScene(const ViewData& data, const ViewOptions& options) {
+  const VoxelGrid& grid = mapOf(data, "iso");
+  IsoSurfaceLayer layer;
+  layer.volume = denseVolumeOf(grid, options);
+  layer.iso_p = options.iso_p;
+  layer.color_map = mapOr(options);
+  SceneSpec scene;
+  scene.iso_surfaces.push_back(layer);
+  scene.title = "iso-surface p = " + fixed(options.iso_p) + ": " + data.subject;
+  return scene;
+}
+
+SceneSpec gradientScene(const ViewData& data, const ViewOptions& options) {
+  const VoxelGrid& grid = mapOf(data, "gradient");
+  const std::shared_ptr<DenseVolume> volume = denseVolumeOf(grid, options);
+  const GradientField field = computeGradient(*volume);
+  ArrowOptions arrow_options;
+  arrow_options.stride = 3;
+  arrow_options.min_magnitude = 0.35 * field.maxMagnitude();
+  auto arrows = std::make_shared<ArrowSamples>(sampleArrows(field, arrow_options));
+
+  SceneSpec scene;
+  scene.voxels.push_back(contextVoxels(data, options, 0.25));
+  ArrowLayer arrow_layer;
+  arrow_layer.arrows = arrows;
+  arrow_layer.color_map = mapOr(options);
+  scene.arrows.push_back(arrow_layer);
+
+  // Field lines from a spread of the strongest samples, away from the obstacles.
+  std::vector<Eigen::Vector3d> seeds;
+  const std::size_t every = std::max<std::size_t>(1, arrows->size() / kMaxSeeds);
+  for (std::size_t i = 0; i < arrows->size(); i += every)
+    seeds.push_back(arrows->positions[i]);
+  StreamlineOptions line_options;
+  line_options.max_length = 2.0;
+  StreamlineLayer lines;
+  lines.lines =
+      std::make_shared<std::vector<Streamline>>(traceStreamlines(field, seeds, line_options));
+  scene.streamlines.push_back(lines);
+
+  // The path preview from stop 0 to the last stop integrated, when there are poses.
+  if (data.dataset && data.step > 0) {
+    const Eigen::Vector3d start = data.poses.at(0).position;
+    const Eigen::Vector3d goal = data.poses.at(static_cast<std::size_t>(data.step)).position;
+    PathLayer path;
+    path.path = std::make_shared<PathPreview>(previewPath(*volume, field, start, goal));
+    path.goal = goal;
+    scene.paths.push_back(path);
+  }
+  scene.title =
+      "gradient (-grad p), " + std::to_string(arrows->size()) + " arrows: " + data.subject;
+  return scene;
+}
+
+SceneSpec trajectoryScene(const ViewData& data, const ViewOptions& options) {
+  const int last = data.step >= 0 ? data.step : static_cast<int>(data.dataset->stops.size()) - 1;
+  TrajectoryLayer layer;
+  layer.stops =
+      std::make_shared<std::vector<TrajectoryStop>>(odometryTrajectory(*data.dataset, last));
+  layer.sigma_scale = options.sigma_scale;
+  SceneSpec scene;
+  if (data.map)
+    scene.voxels.push_back(contextVoxels(data, options, 0.2));
+  scene.trajectories.push_back(layer);
+  scene.show_scalar_bar = false;
+  scene.title = "trajectory: prior (orange, " + fixed(options.sigma_scale, 1) +
+                " sigma), posterior (green): " + data.subject;
+  return scene;
+}
+
+}  // namespace
+
+const std::vector<ViewInfo>& allViews() {
+  static const std::vector<ViewInfo> views = {
+      {"cloud", true, false}, {"voxels", false, true}, {"gradient", false, true},
+      {"slice", false, true}, {"iso", false, true},    {"trajectory", true, true},
+  };
+  return views;
+}
+
+std::string viewNameList() {
+  std::string names;
+  for (const ViewInfo& v : allViews()) {
+    if (!names.empty())
+      names += ", ";
+    names += v.name;
+  }
+  return names;
+}
+
+std::vector<ViewInfo> parseViews(const std::string& text) {
+  std::vector<ViewInfo> views;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    const std::string name = text.substr(start, comma - start);
+    const auto it = std::find_if(allViews().begin(), allViews().end(),
+                                 [&](const ViewInfo& v) { return name == v.name; });
+    if (it == allViews().end()) {
+      throw InvalidArgument("unknown view '" + name + "' in --view (valid: " + viewNameList() +
+                            ")");
+    }
+    views.push_back(*it);
+    start = comma + 1;
+  }
+  return views;
+}
+
+SlicePlane parseSlicePlane(const std::string& text) {
+  const auto colon = text.find(':');
+  if (colon == std::string::npos)
+    throw InvalidArgument("--slice must be X,Y,Z:NX,NY,NZ (a point and a normal), got '" + text +
+                          "'");
+  const std::vector<double> p = parseNumberList(text.substr(0, colon), 3, "--slice point");
+  const std::vector<double> n = parseNumberList(text.substr(colon + 1), 3, "--slice normal");
+  SlicePlane plane;
+  plane.point = {p[0], p[1], p[2]};
+  plane.normal = {n[0], n[1], n[2]};
+  if (!(plane.normal.norm() > 0.0) || !plane.normal.allFinite())
+    throw InvalidArgument("--slice normal must not be zero");
+  return plane;
+}
+
+SceneSpec buildViewScene(const ViewInfo& view, const ViewData& data, const ViewOptions& options) {
+  if (view.needs_sweeps && !data.dataset) {
+    throw InvalidArgument(std::string("view '") + view.name +
+                          "' needs the sweeps of a dataset, but " + data.input +
+                          " is a map file without them (map views: voxels, gradient, slice, iso)");
+  }
+  const std::string name = view.name;
+  SceneSpec scene;
+  if (name == "cloud")
+    scene = cloudScene(data, options);
+  else if (name == "voxels")
+    scene = voxelScene(data, options);
+  else if (name == "gradient")
+    scene = gradientScene(data, options);
+  else if (name == "slice")
+    scene = sliceScene(data, options);
+  else if (name == "iso")
+    scene = isoScene(data, options);
+  else
+    scene = trajectoryScene(data, options);
+  if (!scene.view)
+    scene.camera = options.camera;
+  return scene;
+}
+
+}  // namespace pvgrid::cli

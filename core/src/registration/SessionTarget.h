@@ -1,0 +1,46 @@
+#pragma once
+// Private to core/src/registration: the match target of a session made of the registered clouds
+// of the previous stops, kept as one centroid per voxel of target_leaf_size, and the source
+// cloud of a stop (its Hit points, cut to match_max_range).
+
+#include <unordered_map>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "pvgrid/map/VoxelKey.h"
+#include "pvgrid/sweep/Cloud.h"
+
+namespace pvgrid::detail {
+
+/// The Hit points of `cloud` with their distance from the beam's origin at most `max_range`
+/// (0 = all), as a cloud of hits.
+Cloud matchableHits(const Cloud& cloud, double max_range);
+
+/// One centroid per voxel of `leaf` of `points` (all points when leaf <= 0), in first-met order.
+std::vector<Eigen::Vector3f> voxelCentroids(const std::vector<Eigen::Vector3f>& points,
+                                            double leaf);
+
+/// Points of many stops merged into one centroid per voxel.
+class TargetAccumulator {
+ public:
+  /// Voxels of `leaf` metres (<= 0: every point is kept).
+  explicit TargetAccumulator(double leaf = 0.02) : leaf_(leaf) {}
+  /// Adds points (world frame).
+  void add(const std::vector<Eigen::Vector3f>& points);
+  /// Forgets everything.
+  void clear();
+  /// The centroids as a cloud of hits (origins at 0).
+  Cloud cloud() const;
+  /// Number of voxels.
+  std::size_t size() const { return sums_.size(); }
+
+ private:
+  double leaf_;
+  std::unordered_map<VoxelKey, std::size_t, VoxelKeyHash> index_;
+  std::vector<Eigen::Vector3d> sums_;
+  std::vector<int> counts_;
+  std::vector<Eigen::Vector3f> raw_;  // leaf <= 0
+};
+
+}  // namespace pvgrid::detail

@@ -1,0 +1,205 @@
+#include <QtTest>
+
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+
+#include "TestData.h"
+#include "pvgrid/io/DatasetReader.h"
+#include "pvgrid/map/MapFile.h"
+#include "pvgrid/map/VoxelGrid.h"
+
+namespace {
+
+struct Run {
+  int exit_code = -1;
+  QProcess::ExitStatus exit_status = QProcess::CrashExit;
+  QString out;
+  QString err;
+};
+
+/// Runs the built `pvgrid` with `arguments` and waits for it.
+Run runPvgrid(const QStringList& arguments) {
+  QProcess process;
+  process.start(QStringLiteral(PVGRID_CLI_EXECUTABLE), arguments);
+  Run run;
+  if (!process.waitForFinished(600000))
+    return run;
+  run.exit_code = process.exitCode();
+  run.exit_status = process.exitStatus();
+  run.out = QString::fromUtf8(process.readAllStandardOutput());
+  run.err = QString::fromUtf8(process.readAllStandardError());
+  return run;
+}
+
+QString source(const char* relative) {
+  return QString::fromStdString(pvgrid::test::sourcePath(relative));
+}
+
+QString temporary(const char* name) {
+  return QString::fromStdString(pvgrid::test::temporaryDirectory(name));
+}
+
+/// Each non-empty output line parsed as a JSON object (an empty object for a line that is not).
+QList<QJsonObject> jsonLines(const QString& out) {
+  QList<QJsonObject> objects;
+  for (const QString& line : out.split('\n', Qt::SkipEmptyParts)) {
+    QJsonParseError error{};
+    const QJsonDocument doc = QJsonDocument::fromJson(line.toUtf8(), &error);
+    objects.push_back(error.error == QJsonParseError::NoError ? doc.object() : QJsonObject{});
+  }
+  return objects;
+}
+
+/// Occupied cell counts after each stop of the sample dataset, integrated here directly.
+std::vector<std::size_t> occupiedPerStop(double resolution, pvgrid::CellCounts& last) {
+  const pvgrid::Dataset d = pvgrid::loadDataset(pvgrid::test::sourcePath("sample_data/box-room"));
+  pvgrid::OccupancyOptions o;
+  o.resolution = resolution;
+  pvgrid::VoxelGrid grid(o);
+  std::vector<std::size_t> occupied;
+  for (std::size_t k = 0; k < d.stops.size(); ++k) {
+    grid.integrate(d.stopCloud(k).transformed(d.odometryPose(k)), static_cast<int>(k));
+    occupied.push_back(grid.counts().occupied);
+  }
+  last = grid.counts();
+  return occupied;
+}
+
+}  // namespace
+
+class TestBuildCommand : public QObject {
+  Q_OBJECT
+ private slots:
+  void buildPrintsOneObjectPerStopAndMatchesTheGrid() {
+    const QString map = temporary("build-json") + "/box-room.pvg";
+    const Run run = runPvgrid(
+        {"build", source("sample_data/box-room"), "--out", map, "--resolution", "0.1", "--json"});
+    QCOMPARE(run.exit_status, QProcess::NormalExit);
+    QVERIFY2(run.exit_code == 0, qPrintable(run.err));
+    const QList<QJsonObject> lines = jsonLines(run.out);
+    pvgrid::CellCounts last;
+    const std::vector<std::size_t> expected = occupiedPerStop(0.1, last);
+    QCOMPARE(lines.size(), int(expected.size()) + 1);
+    double previous_points = 0;
+    for (int k = 0; k < int(expected.size()); ++k) {
+      const QJsonObject& j = lines[k];
+      for (const char* key : {"stop", "points", "occupied", "free", "integrate_ms", "compression",
+                              "ray_steps", "blocks", "bytes"}) {
+        QVERIFY2(j.contains(key), key);
+      }
+      QCOMPARE(j["stop"].toInt(), k);
+      QCOMPARE(std::size_t(j["occupied"].toDouble()), expected[k]);
+      QVERIFY(j["points"].toDouble() > 0);
+      QVERIFY(j["compression"].isDouble());
+      previous_points += j["points"].toDouble();
+      QVERIFY(std::abs(j["compression"].toDouble() -
+                       std::log10(previous_points / j["occupied"].toDouble())) < 1e-9);
+    }
+    const QJsonObject& final = lines.back();
+    QVERIFY(final["final"].toBool());
+    QCOMPARE(std::size_t(final["occupied"].toDouble()), last.occupied);
+    QCOMPARE(std::size_t(final["free"].toDouble()), last.free);
+    QCOMPARE(final["resolution"].toDouble(), 0.1);
+    QCOMPARE(final["out"].toString(), map);
+    QVERIFY(final["bytes"].toDouble() > 0);
+
+    const pvgrid::VoxelGrid loaded = pvgrid::loadMap(map.toStdString());
+    QCOMPARE(loaded.counts().occupied, last.occupied);
+    QCOMPARE(loaded.counts().free, last.free);
+    QCOMPARE(loaded.sweepCount(), int(expected.size()));
+
+    const Run info = runPvgrid({"info", map, "--json"});
+    QVERIFY2(info.exit_code == 0, qPrintable(info.err));
+    const QJsonObject j = QJsonDocument::fromJson(info.out.toUtf8()).object();
+    QCOMPARE(j["kind"].toString(), QString("map"));
+    QCOMPARE(j["format"].toString(), QString("pvg"));
+    QCOMPARE(j["resolution"].toDouble(), 0.1);
+    QCOMPARE(std::size_t(j["occupied"].toDouble()), last.occupied);
+    QCOMPARE(std::size_t(j["free"].toDouble()), last.free);
+    QCOMPARE(std::size_t(j["bytes"].toDouble()), loaded.memoryBytes());
+    QCOMPARE(j["file_bytes"].toDouble(), double(QFile(map).size()));
+    QCOMPARE(j["sweeps"].toInt(), int(expected.size()));
+    QVERIFY(j["bounds"].isObject());
+    QVERIFY(j["options"].isObject());
+  }
+  void buildWritesOctomapFilesByExtension() {
+    const QString map = temporary("build-bt") + "/corner.bt";
+    const Run run = runPvgrid({"build", source("tests/data/render/room-corner.xyz"), "--out", map,
+                               "--resolution", "0.1", "--origin", "0.5,0.5,0.5"});
+    QVERIFY2(run.exit_code == 0, qPrintable(run.err));
+    QVERIFY(run.out.contains("wrote"));
+    const Run info = runPvgrid({"info", map, "--json"});
+    QVERIFY2(info.exit_code == 0, qPrintable(info.err));
+    const QJsonObject j = QJsonDocument::fromJson(info.out.toUtf8()).object();
+    QCOMPARE(j["format"].toString(), QString("bt"));
+    QVERIFY(j["occupied"].toDouble() > 0);
+  }
+  void benchPrintsEveryRequiredKey() {
+    const Run run = runPvgrid({"bench", "--against", "octomap", "--resolution", "0.1,0.2",
+                               source("tests/data/render/room-corner.xyz"), "--threads", "1,2",
+                               "--runs", "1", "--json"});
+    QCOMPARE(run.exit_status, QProcess::NormalExit);
+    QVERIFY2(run.exit_code == 0, qPrintable(run.err));
+    QVERIFY(!run.out.contains("nan"));
+    QVERIFY(!run.out.contains("inf"));
+    const QList<QJsonObject> lines = jsonLines(run.out);
+    QCOMPARE(lines.size(), 4);
+    for (const QJsonObject& j : lines) {
+      for (const char* key :
+           {"resolution", "points", "pvgrid_ms", "octomap_ms", "speedup", "ray_steps_per_s",
+            "pvgrid_occupied", "octomap_occupied", "pvgrid_free", "octomap_free", "agreement",
+            "pvgrid_bytes", "octomap_bytes", "threads", "ray_steps", "pvgrid_cpu_ms",
+            "octomap_cpu_ms", "input"}) {
+        QVERIFY2(j.contains(key), key);
+      }
+      QCOMPARE(j["agreement"].toDouble(), 1.0);
+      QCOMPARE(j["pvgrid_occupied"].toDouble(), j["octomap_occupied"].toDouble());
+      QCOMPARE(j["pvgrid_free"].toDouble(), j["octomap_free"].toDouble());
+    }
+    QCOMPARE(lines[0]["resolution"].toDouble(), 0.1);
+    QCOMPARE(lines[1]["threads"].toInt(), 2);
+    QCOMPARE(lines[2]["resolution"].toDouble(), 0.2);
+  }
+  void benchAgreesWithOctomapOnASweepWithMovingOrigins() {
+    // A tilting sweep's beams each have their own optical centre: OctoMap gets them one by one.
+    const Run run =
+        runPvgrid({"bench", "--against", "octomap", "--resolution", "0.2",
+                   source("sample_data/box-room/stop_00.csv"), "--runs", "1", "--json"});
+    QVERIFY2(run.exit_code == 0, qPrintable(run.err));
+    const QList<QJsonObject> lines = jsonLines(run.out);
+    QCOMPARE(lines.size(), 1);
+    QCOMPARE(lines[0]["agreement"].toDouble(), 1.0);
+    QCOMPARE(lines[0]["same_log_odds"].toDouble(), lines[0]["union_cells"].toDouble());
+    QVERIFY(lines[0]["pvgrid_occupied"].toDouble() > 100);
+  }
+  void brokenInputsExitWithOneMessage() {
+    const QString dir = temporary("build-broken");
+    const QString cloud = source("tests/data/render/room-corner.xyz");
+    const QList<QStringList> cases = {
+        {"build", dir + "/missing", "--out", dir + "/m.pvg"},
+        {"build", cloud, "--out", dir + "/m.txt"},
+        {"build", cloud},
+        {"build", cloud, "--out", dir + "/m.pvg", "--resolution", "5"},
+        {"build", cloud, "--out", dir + "/m.pvg", "--mode", "fuzzy"},
+        {"build", cloud, "--out", dir + "/no/such/dir/m.pvg"},
+        {"build", source("sample_data/box-room"), "--out", dir + "/m.pvg", "--origin", "1,2,3"},
+        {"bench", cloud, "--against", "bonxai", "--resolution", "0.1"},
+        {"bench", cloud, "--against", "octomap"},
+        {"info", dir + "/missing.pvg"},
+    };
+    for (const QStringList& args : cases) {
+      const Run run = runPvgrid(args);
+      QCOMPARE(run.exit_status, QProcess::NormalExit);
+      QVERIFY2(run.exit_code == 1, qPrintable(args.join(' ') + ": " + run.err));
+      QCOMPARE(run.err.count('\n'), 1);
+      QVERIFY2(run.err.startsWith("pvgrid: error: "), qPrintable(run.err));
+      QVERIFY(run.out.isEmpty());
+    }
+  }
+};
+
+QTEST_APPLESS_MAIN(TestBuildCommand)
+#include "TestBuildCommand.moc"

@@ -1,0 +1,140 @@
+// pvgrid build --filter (the registration session's JSON keys) and pvgrid eval --report (the
+// files of the report), on the first three stops of the sample data.
+
+#include <QtTest>
+
+#include <QDir>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+
+#include "RunPvgrid.h"
+#include "TestData.h"
+#include "pvgrid/scene/Image.h"
+
+namespace {
+
+/// A dataset of the first `count` stops of sample_data/box-room, written once.
+QString sampleSubset(int count) {
+  static QString dir;
+  if (!dir.isEmpty())
+    return dir;
+  const QString from = QString::fromStdString(pvgrid::test::sourcePath("sample_data/box-room"));
+  const QString to =
+      QString::fromStdString(pvgrid::test::temporaryDirectory("eval-subset")) + "/box-room-3";
+  QDir().mkpath(to);
+  QFile manifest(from + "/dataset.json");
+  if (!manifest.open(QIODevice::ReadOnly))
+    return {};
+  QJsonObject root = QJsonDocument::fromJson(manifest.readAll()).object();
+  QJsonArray stops = root["stops"].toArray();
+  while (stops.size() > count)
+    stops.removeLast();
+  root["stops"] = stops;
+  for (const QJsonValue& stop : stops) {
+    const QString sweep = stop.toObject()["sweep"].toString();
+    QFile::copy(from + "/" + sweep, to + "/" + sweep);
+  }
+  QFile::copy(from + "/scene.json", to + "/scene.json");
+  QFile out(to + "/dataset.json");
+  if (!out.open(QIODevice::WriteOnly))
+    return {};
+  out.write(QJsonDocument(root).toJson());
+  dir = to;
+  return dir;
+}
+
+QString contents(const QString& path) {
+  QFile file(path);
+  if (!file.open(QIODevice::ReadOnly))
+    return {};
+  return QString::fromUtf8(file.readAll());
+}
+
+}  // namespace
+
+class TestEvalCommand : public QObject {
+  Q_OBJECT
+ private slots:
+  void buildWithFilterPrintsTheSessionKeysPerStop() {
+    const QString input = sampleSubset(3);
+    QVERIFY(!input.isEmpty());
+    const QString map =
+        QString::fromStdString(pvgrid::test::temporaryDirectory("build-filter")) + "/map.pvg";
+    const pvgrid::test::CliRun run =
+        pvgrid::test::runPvgrid({"build", input, "--out", map, "--filter", "rbf", "--json"});
+    QCOMPARE(run.exit_status, QProcess::NormalExit);
+    QVERIFY2(run.exit_code == 0, qPrintable(run.err));
+    const QVector<QJsonObject> lines = pvgrid::test::jsonLines(run.out);
+    QCOMPARE(lines.size(), 4);
+    for (int k = 0; k < 3; ++k) {
+      const QJsonObject& j = lines[k];
+      for (const char* key : {"stop", "points", "occupied", "free", "integrate_ms", "compression",
+                              "filter", "pose", "pose_sigma", "match_fitness", "step_ms", "f1",
+                              "precision", "recall", "iou", "pose_error_m", "pose_error_deg"}) {
+        QVERIFY2(j.contains(key), key);
+      }
+      QCOMPARE(j["stop"].toInt(), k);
+      QCOMPARE(j["filter"].toString(), QString("rbf"));
+      QCOMPARE(j["pose"].toArray().size(), 6);
+      QCOMPARE(j["pose_sigma"].toArray().size(), 6);
+      QVERIFY(j["step_ms"].toDouble() > 0.0);
+      QVERIFY(j["f1"].toDouble() > 0.9);
+      QVERIFY(j["pose_error_m"].toDouble() < 0.02);
+      QVERIFY(j["pose_error_deg"].toDouble() < 0.5);
+    }
+    QVERIFY(lines[0]["match_fitness"].isNull());  // nothing to match stop 0 against
+    QVERIFY(lines[1]["match_fitness"].toDouble() > 0.0);
+    // pose: x, y, z in metres, then roll, pitch, yaw in degrees (stop 1 is at yaw ~3 degrees).
+    const QJsonArray pose = lines[1]["pose"].toArray();
+    QVERIFY(std::abs(pose[0].toDouble() - 2.1) < 0.05);
+    QVERIFY(std::abs(pose[5].toDouble() - 3.0) < 0.5);
+    QVERIFY(lines[3]["final"].toBool());
+    QVERIFY(QFile::exists(map));
+  }
+
+  void evalWritesAnHtmlReportWithPlotsAndAMarkdownTwin() {
+    const QString input = sampleSubset(3);
+    const QString dir =
+        QString::fromStdString(pvgrid::test::temporaryDirectory("eval-report")) + "/report";
+    const pvgrid::test::CliRun run =
+        pvgrid::test::runPvgrid({"eval", input, "--filters", "rbf,brf", "--report", dir});
+    QCOMPARE(run.exit_status, QProcess::NormalExit);
+    QVERIFY2(run.exit_code == 0, qPrintable(run.err));
+    const QString html = contents(dir + "/index.html");
+    const QString md = contents(dir + "/report.md");
+    QVERIFY(html.startsWith("<!DOCTYPE html>"));
+    for (const char* png : {"pose_error.png", "accuracy.png", "runtime.png", "runtime_parts.png",
+                            "compression.png"}) {
+      QVERIFY2(html.contains(QString("<img src=\"%1\"").arg(png)), png);
+      QVERIFY2(md.contains(QString("](%1)").arg(png)), png);
+      const pvgrid::RgbImage image = pvgrid::readPng((dir + "/" + png).toStdString());
+      QCOMPARE(image.width, 720);
+      QCOMPARE(image.height, 420);
+      // Not blank: lines and text in more than one colour.
+      int coloured = 0;
+      for (std::size_t i = 0; i + 2 < image.pixels.size(); i += 3) {
+        if (image.pixels[i] != image.pixels[i + 1] || image.pixels[i + 1] != image.pixels[i + 2])
+          ++coloured;
+      }
+      QVERIFY2(coloured > 100, png);
+    }
+    QVERIFY(md.contains("| figure | thesis | rbf | brf |"));
+    QVERIFY(md.contains("| accuracy (F1 of the final map) | 0.87 |"));
+    QVERIFY(md.contains("| runtime per registration after the fifth (s) | 0.23 |"));
+    QVERIFY(md.contains("| compression (decades) | 2 |"));
+    QVERIFY(md.contains("## Options"));
+    QVERIFY(html.contains("<td>0.87</td>"));
+  }
+
+  void evalRejectsAnUnknownFilter() {
+    const pvgrid::test::CliRun run = pvgrid::test::runPvgrid(
+        {"eval", sampleSubset(3), "--filters", "rbf,kalman", "--report", "/tmp/unused"});
+    QVERIFY(run.exit_code != 0);
+    QVERIFY2(run.err.contains("unknown pose filter 'kalman'"), qPrintable(run.err));
+  }
+};
+
+QTEST_APPLESS_MAIN(TestEvalCommand)
+#include "TestEvalCommand.moc"

@@ -1,0 +1,152 @@
+#include "pvgrid/widgets/RegistrationPanel.h"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QTimer>
+
+#include "pvgrid/pose/PoseFilter.h"
+#include "pvgrid/widgets/WorkbenchSession.h"
+
+namespace pvgrid::widgets {
+namespace {
+
+QDoubleSpinBox* spin(QWidget* parent, double min, double max, int decimals, double step,
+                     const QString& tip) {
+  auto* box = new QDoubleSpinBox(parent);
+  box->setRange(min, max);
+  box->setDecimals(decimals);
+  box->setSingleStep(step);
+  box->setToolTip(tip);
+  return box;
+}
+
+}  // namespace
+
+RegistrationPanel::RegistrationPanel(WorkbenchSession& session, QWidget* parent)
+    : QWidget(parent), session_(session) {
+  auto* form = new QFormLayout(this);
+  filter_ = new QComboBox(this);
+  for (const std::string& name : poseFilterNames())
+    filter_->addItem(QString::fromStdString(name));
+  filter_->setToolTip(
+      tr("rbf: recursive Bayesian filter; brf: single Bayes' rule filtering; "
+         "odometry: prior only; matching: scan matching only"));
+  mode_ = new QComboBox(this);
+  mode_->addItems({"relaxed", "crisp"});
+  resolution_ = spin(this, 0.01, 1.0, 3, 0.01, tr("cell edge length, metres"));
+  hit_ = spin(this, 0.501, 0.999, 3, 0.01, tr("probability of a hit"));
+  miss_ = spin(this, 0.001, 0.499, 3, 0.01, tr("probability of a miss"));
+  clamp_min_ = spin(this, 0.001, 0.499, 4, 0.01, tr("lower clamping bound"));
+  clamp_max_ = spin(this, 0.501, 0.999, 4, 0.01, tr("upper clamping bound"));
+  tau_ = spin(this, 0.05, 20.0, 2, 0.1, tr("relaxation tau of p = 1 / (1 + exp(-L / tau))"));
+  epsilon_ = spin(this, 0.0, 1.0, 3, 0.01, tr("odometry error coefficient epsilon"));
+  form->addRow(tr("filter"), filter_);
+  form->addRow(tr("mode"), mode_);
+  form->addRow(tr("resolution (m)"), resolution_);
+  form->addRow(tr("hit"), hit_);
+  form->addRow(tr("miss"), miss_);
+  form->addRow(tr("clamp min"), clamp_min_);
+  form->addRow(tr("clamp max"), clamp_max_);
+  form->addRow(tr("tau"), tau_);
+  form->addRow(tr("epsilon"), epsilon_);
+  auto* buttons = new QHBoxLayout;
+  rerun_ = new QPushButton(tr("Re-run from this step"), this);
+  cancel_ = new QPushButton(tr("Cancel"), this);
+  buttons->addWidget(rerun_);
+  buttons->addWidget(cancel_);
+  form->addRow(buttons);
+  progress_ = new QProgressBar(this);
+  progress_->setRange(0, 100);
+  state_ = new QLabel(this);
+  state_->setWordWrap(true);
+  form->addRow(progress_);
+  form->addRow(state_);
+  poll_ = new QTimer(this);
+  poll_->setInterval(100);
+
+  connect(rerun_, &QPushButton::clicked, this, &RegistrationPanel::rerunFromCurrentStep);
+  connect(cancel_, &QPushButton::clicked, this, &RegistrationPanel::cancel);
+  connect(poll_, &QTimer::timeout, this, &RegistrationPanel::refreshState);
+  connect(&session_, &WorkbenchSession::stepCompleted, this, &RegistrationPanel::refreshState);
+  connect(&session_, &WorkbenchSession::datasetChanged, this, [this] { poll_->start(); });
+  connect(&session_, &WorkbenchSession::registrationFinished, this, [this] {
+    poll_->stop();
+    refreshState();
+  });
+  connect(&session_, &WorkbenchSession::registrationFailed, this,
+          [this](const QString& message) { state_->setText(tr("failed: %1").arg(message)); });
+  setOptions(session_.registrationOptions());
+  refreshState();
+}
+
+RegistrationOptions RegistrationPanel::options() const {
+  RegistrationOptions options = session_.registrationOptions();
+  options.filter = filter_->currentText().toStdString();
+  options.occupancy.mode =
+      mode_->currentText() == "crisp" ? OccupancyMode::Crisp : OccupancyMode::Relaxed;
+  options.occupancy.resolution = resolution_->value();
+  options.occupancy.prob_hit = hit_->value();
+  options.occupancy.prob_miss = miss_->value();
+  options.occupancy.clamp_min = clamp_min_->value();
+  options.occupancy.clamp_max = clamp_max_->value();
+  options.occupancy.tau = tau_->value();
+  options.filter_options.odometry_epsilon = epsilon_->value();
+  return options;
+}
+
+void RegistrationPanel::setOptions(const RegistrationOptions& options) {
+  filter_->setCurrentText(QString::fromStdString(options.filter));
+  mode_->setCurrentText(options.occupancy.mode == OccupancyMode::Crisp ? "crisp" : "relaxed");
+  resolution_->setValue(options.occupancy.resolution);
+  hit_->setValue(options.occupancy.prob_hit);
+  miss_->setValue(options.occupancy.prob_miss);
+  clamp_min_->setValue(options.occupancy.clamp_min);
+  clamp_max_->setValue(options.occupancy.clamp_max);
+  tau_->setValue(options.occupancy.tau);
+  epsilon_->setValue(options.filter_options.odometry_epsilon);
+}
+
+void RegistrationPanel::rerunFromCurrentStep() {
+  const RegistrationOptions next = options();
+  try {
+    next.validate();
+  } catch (const std::exception& e) {
+    state_->setText(tr("invalid options: %1").arg(e.what()));
+    return;
+  }
+  // A new resolution or new occupancy options change every map: start from step 0 then.
+  const auto& current = session_.registrationOptions().occupancy;
+  const bool same_map =
+      current.resolution == next.occupancy.resolution && current.mode == next.occupancy.mode &&
+      current.prob_hit == next.occupancy.prob_hit &&
+      current.prob_miss == next.occupancy.prob_miss &&
+      current.clamp_min == next.occupancy.clamp_min &&
+      current.clamp_max == next.occupancy.clamp_max && current.tau == next.occupancy.tau;
+  session_.setRegistrationOptions(next);
+  session_.rerunFrom(same_map ? session_.currentStep() : 0);
+  poll_->start();
+}
+
+void RegistrationPanel::cancel() {
+  session_.runner().cancel();
+}
+
+void RegistrationPanel::refreshState() {
+  const int n = session_.stepCount();
+  const int done = session_.completedSteps();
+  const bool running = session_.runner().isRunning();
+  const double fraction = n ? (done + (running ? session_.runner().stepFraction() : 0.0)) / n : 0.0;
+  progress_->setValue(static_cast<int>(fraction * 100));
+  cancel_->setEnabled(running);
+  rerun_->setEnabled(n > 0);
+  state_->setText(n == 0    ? tr("nothing open")
+                  : running ? tr("registering step %1 of %2 ...").arg(done + 1).arg(n)
+                            : tr("%1 of %2 steps registered").arg(done).arg(n));
+}
+
+}  // namespace pvgrid::widgets

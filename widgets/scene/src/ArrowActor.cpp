@@ -1,0 +1,104 @@
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <vtkActor.h>
+#include <vtkArrowSource.h>
+#include <vtkFloatArray.h>
+#include <vtkGlyph3DMapper.h>
+#include <vtkLookupTable.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkProperty.h>
+
+#include "pvgrid/Error.h"
+#include "pvgrid/scene/vtk/MapActors.h"
+
+namespace pvgrid {
+namespace {
+
+/// Distance between neighbouring samples of the coarse lattice: the smallest non-zero distance
+/// between consecutive samples (they are visited in lattice order), or 0.15 m without any.
+double sampleSpacing(const ArrowSamples& arrows) {
+  double spacing = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 1; i < arrows.size(); ++i) {
+    const double d = (arrows.positions[i] - arrows.positions[i - 1]).norm();
+    if (d > 1e-9)
+      spacing = std::min(spacing, d);
+  }
+  return std::isfinite(spacing) ? spacing : 0.15;
+}
+
+}  // namespace
+
+LayerProps buildArrowActors(const ArrowLayer& layer) {
+  if (!layer.arrows)
+    throw InvalidArgument("arrow layer has no samples");
+  const ArrowSamples& arrows = *layer.arrows;
+  const auto n = static_cast<vtkIdType>(arrows.size());
+  vtkNew<vtkPoints> points;
+  points->SetNumberOfPoints(n);
+  vtkNew<vtkFloatArray> vectors;
+  vectors->SetName("vectors");
+  vectors->SetNumberOfComponents(3);
+  vectors->SetNumberOfTuples(n);
+  vtkNew<vtkFloatArray> magnitude;
+  magnitude->SetName("magnitude");
+  magnitude->SetNumberOfValues(n);
+  double max_magnitude = 0.0;
+  LayerProps out;
+  for (vtkIdType i = 0; i < n; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const Eigen::Vector3d& p = arrows.positions[k];
+    const Eigen::Vector3d& v = arrows.vectors[k];
+    points->SetPoint(i, p.x(), p.y(), p.z());
+    vectors->SetTuple3(i, v.x(), v.y(), v.z());
+    magnitude->SetValue(i, static_cast<float>(arrows.magnitudes[k]));
+    max_magnitude = std::max(max_magnitude, arrows.magnitudes[k]);
+    out.bounds.extend(p);
+  }
+  vtkNew<vtkPolyData> poly;
+  poly->SetPoints(points);
+  poly->GetPointData()->AddArray(vectors);
+  poly->GetPointData()->AddArray(magnitude);
+  poly->GetPointData()->SetActiveScalars("magnitude");
+
+  const double max_length = layer.max_length > 0.0 ? layer.max_length : 1.5 * sampleSpacing(arrows);
+  ScalarColoring coloring;
+  coloring.color_map = layer.color_map;
+  coloring.min = 0.0;
+  coloring.max = max_magnitude > 0.0 ? max_magnitude : 1.0;
+  coloring.title = "|grad p|";
+
+  vtkNew<vtkArrowSource> arrow;
+  arrow->SetTipResolution(12);
+  arrow->SetShaftResolution(8);
+  vtkNew<vtkGlyph3DMapper> mapper;
+  mapper->SetInputData(poly);
+  mapper->SetSourceConnection(arrow->GetOutputPort());
+  mapper->SetOrientationArray("vectors");
+  mapper->SetOrientationModeToDirection();
+  mapper->SetScaleArray("magnitude");
+  mapper->SetScaleModeToScaleByMagnitude();
+  mapper->SetScaleFactor(max_length / coloring.max);
+  mapper->SetLookupTable(buildLookupTable(coloring));
+  mapper->SetScalarModeToUsePointFieldData();
+  mapper->SelectColorArray("magnitude");
+  mapper->UseLookupTableScalarRangeOn();
+  mapper->ScalarVisibilityOn();
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetAmbient(0.3);
+  out.props.push_back(actor);
+  out.coloring = coloring;
+  out.items = arrows.size();
+  if (!out.bounds.isEmpty()) {
+    out.bounds.min.array() -= max_length;
+    out.bounds.max.array() += max_length;
+  }
+  return out;
+}
+
+}  // namespace pvgrid
