@@ -9,10 +9,10 @@ build_dir=${PVGRID_BUILD_DIR:-$root/build}
 sample="$root/sample_data/box-room"
 
 if [[ -n ${DISPLAY:-} || -n ${WAYLAND_DISPLAY:-} ]]; then
-  exec "$build_dir/app/workbench/pvgrid-workbench" "$sample" "$@"
+  exec "$build_dir/app/workbench/pvgrid-workbench" "$sample" --hide-ceiling "$@"
 fi
 
 out="$root/demo-images"
 echo "pvgrid: no display (DISPLAY is unset): rendering the sample's step-through headless into $out"
-"$build_dir/app/cli/pvgrid" render "$sample" --steps --side-by-side --out "$out"
+"$build_dir/app/cli/pvgrid" render "$sample" --steps --side-by-side --clip-z 2.4 --out "$out"
 echo "pvgrid: wrote $(find "$out" -name '*.png' | wc -l) images to $out"
