@@ -38,6 +38,8 @@ pvgrid_add_golden_test(NAME render_side_by_side TOLERANCE 0.01  # point and face
   ARGS ${PROJECT_SOURCE_DIR}/sample_data/box-room --resolution 0.1 --stop 2 --side-by-side --camera top --clip-z 2.2
        --size 400x300)
 # Views of a map file alone (built once by pvgrid build); views needing sweeps are refused.
+# The map is written into the golden output folder, which a fresh build tree does not have yet.
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/golden)
 add_test(NAME render_fixture_map
          COMMAND pvgrid build ${PROJECT_SOURCE_DIR}/sample_data/box-room --resolution 0.1 --out ${PROJECT_BINARY_DIR}/golden/box-room-0.1.pvg)
 set_tests_properties(render_fixture_map PROPERTIES FIXTURES_SETUP render_map ENVIRONMENT "DISPLAY=")
