@@ -6,6 +6,7 @@
 #include <QJsonObject>
 #include <QProcess>
 
+#include "RunPvgrid.h"
 #include "TestData.h"
 #include "pvgrid/io/DatasetReader.h"
 #include "pvgrid/map/MapFile.h"
@@ -13,26 +14,8 @@
 
 namespace {
 
-struct Run {
-  int exit_code = -1;
-  QProcess::ExitStatus exit_status = QProcess::CrashExit;
-  QString out;
-  QString err;
-};
-
-/// Runs the built `pvgrid` with `arguments` and waits for it.
-Run runPvgrid(const QStringList& arguments) {
-  QProcess process;
-  process.start(QStringLiteral(PVGRID_CLI_EXECUTABLE), arguments);
-  Run run;
-  if (!process.waitForFinished(600000))
-    return run;
-  run.exit_code = process.exitCode();
-  run.exit_status = process.exitStatus();
-  run.out = QString::fromUtf8(process.readAllStandardOutput());
-  run.err = QString::fromUtf8(process.readAllStandardError());
-  return run;
-}
+using Run = pvgrid::test::CliRun;
+using pvgrid::test::runPvgrid;
 
 QString source(const char* relative) {
   return QString::fromStdString(pvgrid::test::sourcePath(relative));
@@ -42,16 +25,7 @@ QString temporary(const char* name) {
   return QString::fromStdString(pvgrid::test::temporaryDirectory(name));
 }
 
-/// Each non-empty output line parsed as a JSON object (an empty object for a line that is not).
-QList<QJsonObject> jsonLines(const QString& out) {
-  QList<QJsonObject> objects;
-  for (const QString& line : out.split('\n', Qt::SkipEmptyParts)) {
-    QJsonParseError error{};
-    const QJsonDocument doc = QJsonDocument::fromJson(line.toUtf8(), &error);
-    objects.push_back(error.error == QJsonParseError::NoError ? doc.object() : QJsonObject{});
-  }
-  return objects;
-}
+using pvgrid::test::jsonLines;
 
 /// Occupied cell counts after each stop of the sample dataset, integrated here directly.
 std::vector<std::size_t> occupiedPerStop(double resolution, pvgrid::CellCounts& last) {
@@ -79,7 +53,7 @@ class TestBuildCommand : public QObject {
         {"build", source("sample_data/box-room"), "--out", map, "--resolution", "0.1", "--json"});
     QCOMPARE(run.exit_status, QProcess::NormalExit);
     QVERIFY2(run.exit_code == 0, qPrintable(run.err));
-    const QList<QJsonObject> lines = jsonLines(run.out);
+    const QVector<QJsonObject> lines = jsonLines(run.out);
     pvgrid::CellCounts last;
     const std::vector<std::size_t> expected = occupiedPerStop(0.1, last);
     QCOMPARE(lines.size(), int(expected.size()) + 1);
@@ -145,7 +119,7 @@ class TestBuildCommand : public QObject {
     QVERIFY2(run.exit_code == 0, qPrintable(run.err));
     QVERIFY(!run.out.contains("nan"));
     QVERIFY(!run.out.contains("inf"));
-    const QList<QJsonObject> lines = jsonLines(run.out);
+    const QVector<QJsonObject> lines = jsonLines(run.out);
     QCOMPARE(lines.size(), 4);
     for (const QJsonObject& j : lines) {
       for (const char* key :
@@ -169,7 +143,7 @@ class TestBuildCommand : public QObject {
         runPvgrid({"bench", "--against", "octomap", "--resolution", "0.2",
                    source("sample_data/box-room/stop_00.csv"), "--runs", "1", "--json"});
     QVERIFY2(run.exit_code == 0, qPrintable(run.err));
-    const QList<QJsonObject> lines = jsonLines(run.out);
+    const QVector<QJsonObject> lines = jsonLines(run.out);
     QCOMPARE(lines.size(), 1);
     QCOMPARE(lines[0]["agreement"].toDouble(), 1.0);
     QCOMPARE(lines[0]["same_log_odds"].toDouble(), lines[0]["union_cells"].toDouble());

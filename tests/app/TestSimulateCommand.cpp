@@ -6,6 +6,7 @@
 #include <QJsonObject>
 #include <QProcess>
 
+#include "RunPvgrid.h"
 #include "TestData.h"
 
 namespace {
@@ -13,26 +14,8 @@ namespace {
 /// The seed sample_data/README.md documents for sample_data/box-room.
 constexpr const char* kSampleSeed = "2026";
 
-struct Run {
-  int exit_code = -1;
-  QProcess::ExitStatus exit_status = QProcess::CrashExit;
-  QString out;
-  QString err;
-};
-
-/// Runs the built `pvgrid` with `arguments` and waits for it.
-Run runPvgrid(const QStringList& arguments) {
-  QProcess process;
-  process.start(QStringLiteral(PVGRID_CLI_EXECUTABLE), arguments);
-  Run run;
-  if (!process.waitForFinished(300000))
-    return run;
-  run.exit_code = process.exitCode();
-  run.exit_status = process.exitStatus();
-  run.out = QString::fromUtf8(process.readAllStandardOutput());
-  run.err = QString::fromUtf8(process.readAllStandardError());
-  return run;
-}
+using Run = pvgrid::test::CliRun;
+using pvgrid::test::runPvgrid;
 
 QString source(const char* relative) {
   return QString::fromStdString(pvgrid::test::sourcePath(relative));
