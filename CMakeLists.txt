@@ -53,4 +53,6 @@ if(PVGRID_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-include(packaging/Packaging.cmake OPTIONAL)
+# Install rules, the CMake package pvgrid::core and the .deb (docs/packaging.md).
+include(PvgridInstall)
+include(PvgridPackaging)

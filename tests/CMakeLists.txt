@@ -19,6 +19,7 @@ target_link_libraries(pvgrid_image_compare PRIVATE pvgrid::scene pvgrid_warnings
 add_subdirectory(core)
 add_subdirectory(widgets)
 add_subdirectory(app)
+add_subdirectory(packaging)
 
 # Repository-wide checks: every C++ file formatted with .clang-format, and no layer including
 # headers of a layer above it.

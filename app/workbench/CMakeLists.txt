@@ -5,4 +5,4 @@ target_link_libraries(pvgrid-workbench PRIVATE pvgrid::widgets pvgrid_warnings V
                                                VTK::CommonCore)
 vtk_module_autoinit(TARGETS pvgrid-workbench MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle
                     VTK::RenderingFreeType)
-install(TARGETS pvgrid-workbench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS pvgrid-workbench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
