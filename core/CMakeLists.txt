@@ -44,7 +44,9 @@ add_library(pvgrid_core
   src/sweep/SweepConversion.cpp
   src/map/Block.cpp
   src/map/CellHistory.cpp
+  src/map/Coarsen.cpp
   src/map/CrispIntegrator.cpp
+  src/map/MapFiles.cpp
   src/map/OccupancyOptions.cpp
   src/map/PvgFileFormat.cpp
   src/map/PvgFileReader.cpp
@@ -87,3 +89,4 @@ if(PVGRID_WITH_OCTOMAP)
 else()
   target_sources(pvgrid_core PRIVATE src/map/OctomapFileUnavailable.cpp)
 endif()
+# Install rules and the exported CMake package (pvgrid::core): cmake/PvgridInstall.cmake.

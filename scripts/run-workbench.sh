@@ -14,5 +14,5 @@ fi
 
 out="$root/demo-images"
 echo "pvgrid: no display (DISPLAY is unset): rendering the sample's step-through headless into $out"
-"$build_dir/app/cli/pvgrid" render "$sample" --steps --side-by-side --clip-z 2.4 --out "$out"
+"$build_dir/app/cli/pvgrid" render "$sample" --steps --side-by-side --filter rbf --clip-z 2.4 --out "$out"
 echo "pvgrid: wrote $(find "$out" -name '*.png' | wc -l) images to $out"

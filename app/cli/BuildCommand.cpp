@@ -99,7 +99,7 @@ int runBuild(const ParsedArgs& args) {
   if (!out_option)
     throw InvalidArgument("missing --out MAP.pvg (see pvgrid build --help)");
   const std::string out = *out_option;
-  const std::string format = mapFormatOf(out, "--out");
+  const std::string format = requireMapFormat(out, "--out");
   if (format != "pvg" && !octomapSupported())
     throw InvalidArgument("--out: this pvgrid was built without OctoMap; write a .pvg");
   const std::filesystem::path out_dir = std::filesystem::absolute(out).parent_path();

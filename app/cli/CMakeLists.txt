@@ -6,9 +6,6 @@ add_executable(pvgrid
   BuildCommand.cpp
   EvalCommand.cpp
   SessionJson.cpp
-  report/BitmapFont.cpp
-  report/Plot.cpp
-  report/Report.cpp
   CommandLine.cpp
   ExportCommand.cpp
   InfoCommand.cpp
@@ -25,7 +22,7 @@ add_executable(pvgrid
 # pvgrid_offscreen (OSMesa) first, so that libOSMesa leads the program's library search order.
 target_link_libraries(pvgrid PRIVATE pvgrid::offscreen pvgrid::scene pvgrid::core pvgrid_warnings
                                      nlohmann_json::nlohmann_json)
-install(TARGETS pvgrid RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS pvgrid RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
 # `pvgrid bench --against octomap` needs liboctomap (through app/bench's support library).
 if(PVGRID_WITH_OCTOMAP)
   target_link_libraries(pvgrid PRIVATE pvgrid_bench_support)

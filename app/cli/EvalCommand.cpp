@@ -12,7 +12,7 @@
 #include "TerminalProgress.h"
 #include "pvgrid/Error.h"
 #include "pvgrid/io/DatasetReader.h"
-#include "report/Report.h"
+#include "pvgrid/scene/Report.h"
 
 namespace pvgrid::cli {
 namespace {

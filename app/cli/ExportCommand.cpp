@@ -8,7 +8,7 @@
 #include <cctype>
 #include <filesystem>
 #include <iostream>
-#include <limits>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -18,11 +18,8 @@
 #include "MapInput.h"
 #include "TerminalProgress.h"
 #include "pvgrid/Error.h"
-#include "pvgrid/analysis/DenseVolume.h"
-#include "pvgrid/io/PointCloudFile.h"
-#include "pvgrid/map/MapFile.h"
-#include "pvgrid/map/OctomapFile.h"
 #include "pvgrid/scene/Export.h"
+#include "pvgrid/scene/ExportFiles.h"
 
 namespace pvgrid::cli {
 namespace {
@@ -45,40 +42,6 @@ void requireExtension(const std::string& option, const std::string& path,
     list += (list.empty() ? "" : ", ") + v;
   throw InvalidArgument("unknown format '" + (ext.empty() ? std::string("(none)") : ext) + "' of " +
                         option + " '" + path + "' (valid: " + list + ")");
-}
-
-/// "1.2 MB", "345 kB", "512 B".
-std::string sizeText(const std::string& path) {
-  std::error_code ec;
-  const double bytes = static_cast<double>(std::filesystem::file_size(path, ec));
-  if (ec)
-    return "? B";
-  std::ostringstream text;
-  text.precision(3);
-  if (bytes >= 1e6)
-    text << bytes / 1e6 << " MB";
-  else if (bytes >= 1e3)
-    text << bytes / 1e3 << " kB";
-  else
-    text << bytes << " B";
-  return text.str();
-}
-
-/// The smallest and largest p of the observed cells ("[0.12, 0.97]"), for messages.
-std::string observedRangeText(const VoxelGrid& grid) {
-  double lo = std::numeric_limits<double>::infinity();
-  double hi = -lo;
-  const double tau = grid.options().tau;
-  grid.forEachCell([&](const VoxelKey&, float l) {
-    const double p = probabilityOf(l, tau);
-    lo = std::min(lo, p);
-    hi = std::max(hi, p);
-  });
-  if (lo > hi)
-    return "none (no observed cell)";
-  std::ostringstream text;
-  text << "[" << lo << ", " << hi << "]";
-  return text.str();
 }
 
 /// What to write, checked before the (possibly long) load.
@@ -120,7 +83,7 @@ ExportPlan planOf(const ParsedArgs& args) {
   if (plan.cloud)
     requireExtension("--cloud", *plan.cloud, {".pcd", ".ply", ".xyz"});
   if (plan.map)
-    (void)mapFormatOf(*plan.map, "--map");
+    (void)requireMapFormat(*plan.map, "--map");
   if (plan.cells)
     requireExtension("--cells", *plan.cells, {".csv"});
 
@@ -162,120 +125,15 @@ ExportPlan planOf(const ParsedArgs& args) {
   return plan;
 }
 
-/// A mesh ready to write and how it was made, for the summary line.
-struct BuiltMesh {
-  SurfaceMesh mesh;
-  std::string what;
-};
-
-/// The mesh of --mesh: the iso-surface (--iso) or the faces of the --threshold cells.
-/// Throws InvalidArgument when it is empty.
-BuiltMesh buildMesh(const VoxelGrid& grid, const ExportPlan& plan, Progress& progress) {
-  const std::string& path = *plan.mesh;
-  BuiltMesh built;
-  if (plan.iso) {
-    progress.update(0.0, "iso-surface");
-    built.mesh = buildIsoSurfaceMesh(grid, *plan.iso);
-    std::ostringstream level;
-    level << *plan.iso;
-    if (built.mesh.empty()) {
-      throw InvalidArgument("the iso-surface p = " + level.str() +
-                            " is empty: the map's observed p lie in " + observedRangeText(grid) +
-                            "; nothing to write to '" + path + "'");
-    }
-    built.what = "iso-surface p = " + level.str() + ", " + std::to_string(built.mesh.faceCount()) +
-                 " triangles";
-  } else {
-    progress.update(0.0, "cell faces");
-    built.mesh = buildCellFaceMesh(grid, plan.range);
-    if (built.mesh.empty()) {
-      throw InvalidArgument("no observed cell with " + describeRange(plan.range) +
-                            " (the map's p lie in " + observedRangeText(grid) +
-                            "); nothing to write to '" + path + "'");
-    }
-    built.what = "cell faces of " + describeRange(plan.range) + ", " +
-                 std::to_string(built.mesh.faceCount()) + " quads";
-  }
-  return built;
-}
-
-void writeBuiltMesh(const BuiltMesh& built, const ExportPlan& plan, Progress& progress,
-                    std::vector<std::string>& lines) {
-  const std::string& path = *plan.mesh;
-  const MeshFormat format = meshFormatOfPath(path);
-  progress.update(0.5, "writing mesh");
-  writeMesh(built.mesh, path, plan.mesh_options);
-  lines.push_back("wrote " + path + " (" + meshFormatName(format) + " mesh, " + built.what + ", " +
-                  std::to_string(built.mesh.vertices.size()) + " vertices" +
-                  (meshFormatHasColors(format) ? "" : ", no colours") + ", " + sizeText(path) +
-                  ")");
-}
-
-void exportVolume(const VoxelGrid& grid, const std::string& path, Progress& progress,
-                  std::vector<std::string>& lines) {
-  progress.update(0.0, "dense volume");
-  const DenseVolume volume = exportObservedVolume(grid);
-  progress.update(0.5, "writing volume");
-  writeVolumeVti(volume, path);
-  const Eigen::Vector3i& d = volume.lattice.dims;
-  lines.push_back("wrote " + path + " (VTK image " + std::to_string(d.x()) + "x" +
-                  std::to_string(d.y()) + "x" + std::to_string(d.z()) + ", " +
-                  std::to_string(volume.unknownCount()) + " unknown cells, " + sizeText(path) +
-                  ")");
-}
-
-void exportCloud(const Dataset& dataset, const std::string& path, Progress& progress,
-                 std::vector<std::string>& lines) {
+/// Every stop of `dataset` placed by its odometry pose, in the world frame.
+Cloud mergedCloud(const Dataset& dataset, Progress& progress) {
   Cloud merged;
   const PoseSource poses = odometryPoseSource(dataset);
   for (std::size_t k = 0; k < dataset.stops.size(); ++k) {
     progress.update(static_cast<double>(k) / dataset.stops.size(), "placing stops");
     merged.append(worldCloud(dataset, k, poses, std::nullopt), static_cast<int>(k));
   }
-  if (merged.hitCount() == 0)
-    throw InvalidArgument("the input has no points; nothing to write to '" + path + "'");
-  progress.update(1.0, "writing cloud");
-  writePointCloud(path, merged);
-  lines.push_back("wrote " + path + " (" + std::to_string(merged.hitCount()) + " points of " +
-                  std::to_string(dataset.stops.size()) + " stops, world frame, " + sizeText(path) +
-                  ")");
-}
-
-void exportMap(const VoxelGrid& grid, const std::string& path, Progress& progress,
-               std::vector<std::string>& lines) {
-  progress.update(0.0, "writing map");
-  const std::string format = mapFormatOf(path, "--map");
-  if (format == "pvg")
-    saveMap(grid, path);
-  else if (format == "bt")
-    writeOctomapBt(grid, path);
-  else
-    writeOctomapOt(grid, path);
-  const CellCounts counts = grid.counts();
-  lines.push_back("wrote " + path + " (" + std::to_string(counts.observed()) + " observed cells, " +
-                  std::to_string(counts.occupied) + " occupied, " + sizeText(path) + ")");
-}
-
-/// The cells of --cells; throws InvalidArgument when none is selected.
-std::vector<VoxelKey> selectCellsFor(const VoxelGrid& grid, const ExportPlan& plan,
-                                     Progress& progress) {
-  progress.update(0.0, "selecting cells");
-  std::vector<VoxelKey> cells = selectCells(grid, plan.range);
-  if (cells.empty()) {
-    throw InvalidArgument("no observed cell with " + describeRange(plan.range) +
-                          " (the map's p lie in " + observedRangeText(grid) +
-                          "); nothing to write to '" + *plan.cells + "'");
-  }
-  return cells;
-}
-
-void exportCells(const VoxelGrid& grid, const std::vector<VoxelKey>& cells, const ExportPlan& plan,
-                 Progress& progress, std::vector<std::string>& lines) {
-  const std::string& path = *plan.cells;
-  progress.update(0.5, "writing cells");
-  writeCellsCsv(grid, cells, path);
-  lines.push_back("wrote " + path + " (" + std::to_string(cells.size()) + " cells with " +
-                  describeRange(plan.range) + ", " + sizeText(path) + ")");
+  return merged;
 }
 
 int runExport(const ParsedArgs& args) {
@@ -300,23 +158,28 @@ int runExport(const ParsedArgs& args) {
   if (loaded.grid && loaded.grid->counts().observed() == 0 && (plan.volume || plan.map)) {
     throw InvalidArgument("the map of '" + input + "' has no observed cell; nothing to export");
   }
+  // The same calls as the workbench's File > Export (pvgrid/scene/ExportFiles.h).
   std::vector<VoxelKey> cells;
   if (plan.cells)
-    cells = selectCellsFor(*loaded.grid, plan, progress);
+    cells = selectExportCells(*loaded.grid, plan.range, *plan.cells, progress);
   std::optional<BuiltMesh> mesh;
   if (plan.mesh)
-    mesh = buildMesh(*loaded.grid, plan, progress);
+    mesh = buildExportMesh(*loaded.grid, MeshRequest{plan.range, plan.iso}, *plan.mesh, progress);
 
   if (plan.map)
-    exportMap(*loaded.grid, *plan.map, progress, lines);
-  if (plan.cloud)
-    exportCloud(*loaded.dataset, *plan.cloud, progress, lines);
+    lines.push_back(exportMapFile(*loaded.grid, *plan.map, progress));
+  if (plan.cloud) {
+    const Dataset& dataset = *loaded.dataset;
+    lines.push_back(exportCloudFile(mergedCloud(dataset, progress), *plan.cloud,
+                                    std::to_string(dataset.stops.size()) + " stops, world frame",
+                                    progress));
+  }
   if (plan.volume)
-    exportVolume(*loaded.grid, *plan.volume, progress, lines);
+    lines.push_back(exportVolumeFile(*loaded.grid, *plan.volume, progress));
   if (plan.cells)
-    exportCells(*loaded.grid, cells, plan, progress, lines);
+    lines.push_back(exportCellsFile(*loaded.grid, cells, plan.range, *plan.cells, progress));
   if (mesh)
-    writeBuiltMesh(*mesh, plan, progress, lines);
+    lines.push_back(writeExportMesh(*mesh, *plan.mesh, plan.mesh_options, progress));
   progress.finish();
   for (const std::string& line : lines)
     std::cout << line << "\n";

@@ -12,6 +12,8 @@
 #include "TerminalProgress.h"
 #include "pvgrid/Units.h"
 #include "pvgrid/io/DatasetReader.h"
+#include "pvgrid/map/MapFiles.h"
+#include "pvgrid/pose/PoseDegrees.h"
 
 namespace pvgrid::cli {
 namespace {
@@ -27,13 +29,13 @@ nlohmann::ordered_json vectorJson(const Eigen::Vector3d& v) {
 }
 
 nlohmann::ordered_json poseJson(const Pose& pose) {
-  const Vector6d v = pose.toVector();
-  return {v[0], v[1], v[2], radToDeg(v[3]), radToDeg(v[4]), radToDeg(v[5])};
+  const Vector6d v = poseInDegrees(pose);
+  return {v[0], v[1], v[2], v[3], v[4], v[5]};
 }
 
 int runInfo(const ParsedArgs& args) {
   const std::string& path = args.positional.front();
-  if (isMapFilePath(path))
+  if (isMapFile(path))
     return describeMapFile(path, args.has("json"));
   TerminalProgress progress;
   const Dataset dataset = loadDataset(path, progress);

@@ -1,40 +1,11 @@
 #include "InputMap.h"
 
-#include <algorithm>
-#include <cctype>
-#include <filesystem>
-
 #include "MapInput.h"
 #include "pvgrid/Error.h"
 #include "pvgrid/io/DatasetReader.h"
-#include "pvgrid/map/MapFile.h"
-#include "pvgrid/map/OctomapFile.h"
+#include "pvgrid/map/MapFiles.h"
 
 namespace pvgrid::cli {
-namespace {
-
-std::string lowerExtension(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
-}
-
-}  // namespace
-
-bool isMapFile(const std::string& path) {
-  const std::string ext = lowerExtension(path);
-  return ext == ".pvg" || ext == ".bt" || ext == ".ot";
-}
-
-VoxelGrid readMapFile(const std::string& path) {
-  const std::string ext = lowerExtension(path);
-  if (ext == ".pvg")
-    return loadMap(path);
-  if (ext == ".bt" || ext == ".ot")
-    return readOctomap(path);
-  throw InvalidArgument("'" + path + "' is no map file (expected .pvg, .bt or .ot)");
-}
 
 VoxelGrid buildGridFromDataset(const Dataset& dataset, double resolution, OccupancyMode mode,
                                Progress& progress) {

@@ -9,6 +9,7 @@
 
 #include "pvgrid/Progress.h"
 #include "pvgrid/dataset/Dataset.h"
+#include "pvgrid/map/MapFiles.h"
 #include "pvgrid/map/VoxelGrid.h"
 
 namespace pvgrid::cli {
@@ -20,13 +21,6 @@ struct LoadedInput {
   /// The voxel grid: read from the map file, or built from the dataset.
   std::optional<VoxelGrid> grid;
 };
-
-/// True when `path` names a map file by its extension (.pvg, .bt, .ot; case-insensitive).
-bool isMapFile(const std::string& path);
-
-/// Reads a map file by extension: .pvg (loadMap), .bt / .ot (readOctomap).
-/// Throws InvalidArgument for another extension, FileError / ParseError from the readers.
-VoxelGrid readMapFile(const std::string& path);
 
 /// Integrates every stop of `dataset` at its odometry pose Dataset::odometryPose(k), in stop order,
 /// into a grid with default options at `resolution` and `mode` (the dataset's sensor gives

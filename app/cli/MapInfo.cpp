@@ -1,26 +1,16 @@
 #include "MapInfo.h"
 
-#include <algorithm>
-#include <cctype>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
 
 #include <nlohmann/json.hpp>
 
-#include "pvgrid/map/MapFile.h"
-#include "pvgrid/map/OctomapFile.h"
+#include "pvgrid/map/MapFiles.h"
 #include "pvgrid/map/VoxelGrid.h"
 
 namespace pvgrid::cli {
 namespace {
-
-std::string lowerExtension(const std::string& path) {
-  std::string e = std::filesystem::path(path).extension().string();
-  std::transform(e.begin(), e.end(), e.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return e;
-}
 
 const char* modeName(OccupancyMode mode) {
   return mode == OccupancyMode::Crisp ? "crisp" : "relaxed";
@@ -43,14 +33,9 @@ nlohmann::ordered_json optionsJson(const OccupancyOptions& o) {
 
 }  // namespace
 
-bool isMapFilePath(const std::string& path) {
-  const std::string e = lowerExtension(path);
-  return e == ".pvg" || e == ".bt" || e == ".ot";
-}
-
 int describeMapFile(const std::string& path, bool json) {
-  const std::string format = lowerExtension(path).substr(1);
-  const VoxelGrid grid = format == "pvg" ? loadMap(path) : readOctomap(path);
+  const std::string format = mapFormatOf(path);
+  const VoxelGrid grid = readMapFile(path);
   const CellCounts counts = grid.counts();
   const CellBox box = grid.bounds();
   const double r = grid.resolution();

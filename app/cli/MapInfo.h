@@ -7,9 +7,6 @@
 
 namespace pvgrid::cli {
 
-/// True when `path` names a map file by its extension (.pvg, .bt, .ot, any case).
-bool isMapFilePath(const std::string& path);
-
 /// Reads the map at `path` and prints its description (one JSON object when `json`); returns
 /// the exit status. Throws FileError / ParseError as loadMap and readOctomap do.
 int describeMapFile(const std::string& path, bool json);

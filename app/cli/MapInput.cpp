@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "pvgrid/Error.h"
+#include "pvgrid/map/MapFiles.h"
 
 namespace pvgrid::cli {
 
@@ -35,13 +36,11 @@ Cloud worldCloud(const Dataset& dataset, std::size_t k, const PoseSource& poses,
   return cloud.transformed(poses(k));
 }
 
-std::string mapFormatOf(const std::string& path, const std::string& option) {
-  std::string extension = std::filesystem::path(path).extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (extension == ".pvg" || extension == ".bt" || extension == ".ot")
-    return extension.substr(1);
-  throw InvalidArgument(option + ": '" + path + "' must end in .pvg, .bt or .ot");
+std::string requireMapFormat(const std::string& path, const std::string& option) {
+  const std::string format = pvgrid::mapFormatOf(path);
+  if (format.empty())
+    throw InvalidArgument(option + ": '" + path + "' must end in .pvg, .bt or .ot");
+  return format;
 }
 
 }  // namespace pvgrid::cli

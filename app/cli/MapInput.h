@@ -33,6 +33,6 @@ Cloud worldCloud(const Dataset& dataset, std::size_t k, const PoseSource& poses,
 
 /// The map file kind of `path` by its extension ("pvg", "bt", "ot"); throws InvalidArgument
 /// naming `option` for any other extension.
-std::string mapFormatOf(const std::string& path, const std::string& option);
+std::string requireMapFormat(const std::string& path, const std::string& option);
 
 }  // namespace pvgrid::cli

@@ -16,6 +16,7 @@
 #include "pvgrid/Units.h"
 #include "pvgrid/io/DatasetReader.h"
 #include "pvgrid/io/ThreeDtk.h"
+#include "pvgrid/pose/PoseDegrees.h"
 #include "pvgrid/registration/ScanMatcher.h"
 
 namespace pvgrid::cli {
@@ -96,8 +97,8 @@ nlohmann::ordered_json resultJson(const MatchResult& r, const ScanMatcherOptions
   j["reason"] = r.reason;
   j["iterations"] = r.iterations;
   j["inlier_share"] = r.inlier_share;
-  const Vector6d p = r.transform.toVector();
-  j["pose"] = {p[0], p[1], p[2], radToDeg(p[3]), radToDeg(p[4]), radToDeg(p[5])};
+  const Vector6d p = poseInDegrees(r.transform);
+  j["pose"] = {p[0], p[1], p[2], p[3], p[4], p[5]};
   j["covariance"] = nlohmann::ordered_json::array();
   for (int i = 0; i < 36; ++i)
     j["covariance"].push_back(r.covariance(i / 6, i % 6));
@@ -109,7 +110,7 @@ nlohmann::ordered_json resultJson(const MatchResult& r, const ScanMatcherOptions
 
 void printText(const MatchResult& r) {
   const Eigen::Matrix4d m = r.transform.matrix();
-  const Vector6d p = r.transform.toVector();
+  const Vector6d p = poseInDegrees(r.transform);
   const Vector6d sigma = r.covariance.diagonal().cwiseSqrt();
   std::cout << "transform (source into target):\n" << std::fixed << std::setprecision(6);
   for (int i = 0; i < 4; ++i) {
@@ -119,8 +120,7 @@ void printText(const MatchResult& r) {
     std::cout << "\n";
   }
   std::cout << std::setprecision(4) << "pose:       x " << p[0] << ", y " << p[1] << ", z " << p[2]
-            << " m; roll " << radToDeg(p[3]) << ", pitch " << radToDeg(p[4]) << ", yaw "
-            << radToDeg(p[5]) << " deg\n"
+            << " m; roll " << p[3] << ", pitch " << p[4] << ", yaw " << p[5] << " deg\n"
             << std::scientific << std::setprecision(3) << "sigma:      " << sigma[0] << ", "
             << sigma[1] << ", " << sigma[2] << " m; " << radToDeg(sigma[3]) << ", "
             << radToDeg(sigma[4]) << ", " << radToDeg(sigma[5]) << " deg\n"

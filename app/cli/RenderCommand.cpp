@@ -15,6 +15,7 @@
 #include "MapInput.h"
 #include "RenderInput.h"
 #include "RenderViews.h"
+#include "SessionJson.h"
 #include "TerminalProgress.h"
 #include "pvgrid/Error.h"
 #include "pvgrid/offscreen/OffscreenRender.h"
@@ -92,10 +93,15 @@ int runRender(const ParsedArgs& args) {
   if (const auto bg = args.value("background"))
     render.background = parseBackground(*bg);
   const ViewOptions options = parseViewOptions(args);
-  OccupancyOptions occupancy;
-  occupancy.resolution = args.number("resolution").value_or(0.05);
-  occupancy.mode = OccupancyMode::Crisp;
-  occupancy.validate();
+  StepSource source;
+  source.occupancy.resolution = args.number("resolution").value_or(0.05);
+  source.filter = args.value("filter");
+  // At odometry poses the map is crisp (OctoMap's rule); registered, relaxed with the posterior's
+  // uncertainty, as the workbench and `pvgrid build --filter` build it.
+  source.occupancy.mode = source.filter ? OccupancyMode::Relaxed : OccupancyMode::Crisp;
+  source.occupancy.validate();
+  if (source.filter)
+    (void)registrationOptionsOf(*source.filter, source.occupancy);  // a wrong name fails now
   const auto stop = args.integer("stop");
 
   TerminalProgress progress;
@@ -122,6 +128,9 @@ int runRender(const ParsedArgs& args) {
                             " is a map file without them");
     if (stop)
       throw InvalidArgument("--stop needs a dataset, but " + input_path + " is a map file");
+    if (source.filter)
+      throw InvalidArgument("--filter needs the sweeps of a dataset, but " + input_path +
+                            " is a map file without them");
     data.map = input.map_file;
     data.subject = std::filesystem::path(input_path).filename().string();
     for (const ViewInfo& v : views) {
@@ -137,6 +146,15 @@ int runRender(const ParsedArgs& args) {
   }
 
   const Dataset& dataset = *input.dataset;
+  const auto step_to = [&](int k, StepState& state) {
+    advanceToStep(input.dataset, k, source, state, progress);
+    data.map = state.map;
+    data.poses = state.poses;
+    data.step = k;
+    if (state.session)
+      data.trajectory =
+          std::make_shared<std::vector<TrajectoryStop>>(trajectoryOf(dataset, state, k));
+  };
   data.dataset = &dataset;
   const std::size_t n = dataset.stops.size();
   if (stop && (*stop < 0 || static_cast<std::size_t>(*stop) >= n)) {
@@ -149,10 +167,7 @@ int runRender(const ParsedArgs& args) {
   if (steps) {
     std::filesystem::create_directories(*out);
     for (int k = 0; k <= last; ++k) {
-      advanceToStep(dataset, k, occupancy, state, progress);
-      data.map = state.map;
-      data.poses = state.poses;
-      data.step = k;
+      step_to(k, state);
       data.stops = {static_cast<std::size_t>(k)};
       data.subject = "step " + std::to_string(k);
       const std::vector<SceneSpec> scenes = viewports(
@@ -168,11 +183,8 @@ int runRender(const ParsedArgs& args) {
     return 0;
   }
 
-  if (need_map) {
-    advanceToStep(dataset, last, occupancy, state, progress);
-    data.map = state.map;
-    data.poses = state.poses;
-    data.step = last;
+  if (need_map || source.filter) {
+    step_to(last, state);
   } else {
     const PoseSource poses = odometryPoseSource(dataset);
     for (std::size_t k = 0; k < n; ++k)
@@ -205,11 +217,13 @@ Command renderCommand() {
   c.usage =
       "INPUT --out IMAGE.png [--view LIST] [--stop K] [--threshold P_MIN:P_MAX] "
       "[--slice X,Y,Z:NX,NY,NZ] [--iso P] [--clip-z MAX] [--camera P] [--size WxH] "
-      "[--steps] [--side-by-side]";
+      "[--steps] [--side-by-side] [--filter rbf|brf|odometry|matching]";
   c.description =
       "INPUT is a dataset (anything 'pvgrid info' reads; the map is built on the fly from\n"
-      "stops 0..K at their odometry poses, crisp, at --resolution) or a map file (.pvg, .bt,\n"
-      ".ot). --view takes a comma list, drawn side by side: " +
+      "stops 0..K at their odometry poses, crisp, at --resolution; with --filter F each stop\n"
+      "is registered by the registration session as the workbench does, the map relaxed, and\n"
+      "the trajectory view shows each step's prior, measurement and posterior) or a map file\n"
+      "(.pvg, .bt, .ot). --view takes a comma list, drawn side by side: " +
       viewNameList() +
       ".\ncloud and trajectory need the sweeps of a dataset. With --steps, --out is a folder\n"
       "and one image per registration step k is written (step_000.png, ...): the map after\n"
@@ -226,6 +240,7 @@ Command renderCommand() {
                {"iso", "P", "iso value of the iso view (default 0.6)"},
                {"clip-z", "MAX", "hide everything above this height (metres), e.g. a ceiling"},
                {"resolution", "R", "cell size of maps built from datasets (default 0.05 m)"},
+               {"filter", "F", "register the stops: rbf, brf, odometry or matching"},
                {"sigma-scale", "S", "ellipsoids of the trajectory view at S sigma (default 1)"},
                {"steps", "", "one image per registration step into the --out folder"},
                {"side-by-side", "", "the raw cloud of the stop beside the views"},

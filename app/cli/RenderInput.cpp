@@ -2,10 +2,12 @@
 
 #include "InputMap.h"
 #include "MapInput.h"
+#include "SessionJson.h"
 #include "pvgrid/Error.h"
 #include "pvgrid/io/DatasetReader.h"
 #include "pvgrid/pose/FilterOptions.h"
 #include "pvgrid/pose/OdometryModel.h"
+#include "pvgrid/registration/RegistrationSession.h"
 
 namespace pvgrid::cli {
 
@@ -15,27 +17,59 @@ RenderInput loadRenderInput(const std::string& path, Progress& progress) {
   if (isMapFile(path)) {
     input.map_file = std::make_shared<VoxelGrid>(readMapFile(path));
   } else {
-    input.dataset.emplace(loadDataset(path, progress));
+    input.dataset = std::make_shared<const Dataset>(loadDataset(path, progress));
     if (input.dataset->stops.empty())
       throw InvalidArgument(path + " has no stops to render");
   }
   return input;
 }
 
-void advanceToStep(const Dataset& dataset, int k, const OccupancyOptions& options, StepState& state,
-                   Progress& progress) {
-  if (k < 0 || static_cast<std::size_t>(k) >= dataset.stops.size())
+void advanceToStep(const std::shared_ptr<const Dataset>& dataset, int k, const StepSource& source,
+                   StepState& state, Progress& progress) {
+  if (k < 0 || static_cast<std::size_t>(k) >= dataset->stops.size())
     throw InvalidArgument("step " + std::to_string(k) + " is out of range");
-  if (!state.map)
-    state.map = std::make_shared<VoxelGrid>(options);
-  const PoseSource poses = odometryPoseSource(dataset);
+  if (k <= state.step)
+    return;
+  if (source.filter) {
+    if (!state.session) {
+      state.session = std::make_shared<RegistrationSession>(
+          dataset, registrationOptionsOf(*source.filter, source.occupancy));
+    }
+    state.session->runTo(k, progress);
+    state.poses.clear();
+    for (int s = 0; s <= k; ++s)
+      state.poses.push_back(state.session->poseOf(s));
+    // The session's own grid, kept alive by the session (it is the map after step k now).
+    state.map = std::shared_ptr<const VoxelGrid>(state.session, &state.session->currentMap());
+    state.step = k;
+    return;
+  }
+  if (!state.odometry_map)
+    state.odometry_map = std::make_shared<VoxelGrid>(source.occupancy);
+  const PoseSource poses = odometryPoseSource(*dataset);
   for (int s = state.step + 1; s <= k; ++s) {
     progress.update(static_cast<double>(s) / (k + 1), "integrating stop " + std::to_string(s));
     const auto stop = static_cast<std::size_t>(s);
     state.poses.push_back(poses(stop));
-    state.map->integrate(dataset.stopCloud(stop).transformed(state.poses.back()), s);
+    state.odometry_map->integrate(dataset->stopCloud(stop).transformed(state.poses.back()), s);
     state.step = s;
   }
+  state.map = state.odometry_map;
+}
+
+std::vector<TrajectoryStop> trajectoryOf(const Dataset& dataset, const StepState& state, int k) {
+  if (!state.session)
+    return odometryTrajectory(dataset, k);
+  std::vector<TrajectoryStop> stops;
+  for (int s = 0; s <= k && s < state.session->completedSteps(); ++s) {
+    const StepRecord& record = state.session->record(s);
+    TrajectoryStop entry;
+    entry.prior = record.prior;
+    entry.measurement = record.measurement;
+    entry.posterior = record.posterior;
+    stops.push_back(entry);
+  }
+  return stops;
 }
 
 std::vector<TrajectoryStop> odometryTrajectory(const Dataset& dataset, int k) {

@@ -1,8 +1,8 @@
 #pragma once
 /// \file RenderInput.h
-/// What `pvgrid render` draws from: a dataset (the map built on the fly, step by step) or a map
-/// file alone. "The map after step k and the pose of stop k" come from advanceToStep, the one
-/// place to swap for the RegistrationSession's registered poses and maps later.
+/// What `pvgrid render` draws from: a dataset (the map built on the fly, step by step: at the
+/// odometry poses, or registered by a RegistrationSession with --filter) or a map file alone.
+/// "The map after step k and the pose of stop k" come from advanceToStep.
 
 #include <memory>
 #include <optional>
@@ -12,7 +12,12 @@
 #include "pvgrid/Progress.h"
 #include "pvgrid/dataset/Dataset.h"
 #include "pvgrid/map/VoxelGrid.h"
+#include "pvgrid/registration/RegistrationOptions.h"
 #include "pvgrid/scene/TrajectoryLayer.h"
+
+namespace pvgrid {
+class RegistrationSession;
+}
 
 namespace pvgrid::cli {
 
@@ -21,7 +26,7 @@ struct RenderInput {
   /// INPUT as given.
   std::string path;
   /// The dataset, when INPUT is one (the views needing sweeps use it).
-  std::optional<Dataset> dataset;
+  std::shared_ptr<const Dataset> dataset;
   /// The grid of a map file (.pvg, .bt, .ot); null for datasets.
   std::shared_ptr<VoxelGrid> map_file;
 };
@@ -29,21 +34,38 @@ struct RenderInput {
 /// Loads a map file by extension or any dataset loadDataset reads.
 RenderInput loadRenderInput(const std::string& path, Progress& progress);
 
+/// Where the map after each step comes from.
+struct StepSource {
+  /// Grid options (resolution, mode) of the map.
+  OccupancyOptions occupancy;
+  /// A pose filter ("rbf", "brf", "odometry", "matching"): a RegistrationSession registers each
+  /// stop and builds the map, as the workbench does. None: every stop at its odometry pose.
+  std::optional<std::string> filter;
+};
+
 /// The state after a registration step: the map after step k and the poses of stops 0..k.
 struct StepState {
   /// The last step integrated (-1: none).
   int step = -1;
-  /// The map after `step`; every step adds to the same grid.
-  std::shared_ptr<VoxelGrid> map;
+  /// The map after `step`.
+  std::shared_ptr<const VoxelGrid> map;
   /// World pose of stops 0..step.
   std::vector<Pose> poses;
+  /// The registration session (with StepSource::filter), else null.
+  std::shared_ptr<RegistrationSession> session;
+  /// The grid built at odometry poses (without a filter), else null.
+  std::shared_ptr<VoxelGrid> odometry_map;
 };
 
-/// Advances `state` to step k (k >= state.step): integrates stops state.step + 1 .. k, each at its
-/// odometry pose Dataset::odometryPose(k), crisp, into state.map (created with `options` on the
-/// first call). A RegistrationSession plugs in here: runTo(k), mapAfter(k), poseOf(k).
-void advanceToStep(const Dataset& dataset, int k, const OccupancyOptions& options, StepState& state,
-                   Progress& progress);
+/// Advances `state` to step k (k >= state.step): registers stops state.step + 1 .. k with the
+/// session of `source.filter`, or integrates them at their odometry poses
+/// Dataset::odometryPose(k) into one grid (created with `source.occupancy` on the first call).
+void advanceToStep(const std::shared_ptr<const Dataset>& dataset, int k, const StepSource& source,
+                   StepState& state, Progress& progress);
+
+/// The trajectory of stops 0..k of `state`'s session (prior, measurement, posterior of each
+/// step), or odometryTrajectory() without one.
+std::vector<TrajectoryStop> trajectoryOf(const Dataset& dataset, const StepState& state, int k);
 
 /// The trajectory of stops 0..k for the trajectory view. For now (no registration session yet):
 /// prior = the odometry pose with the covariance of the odometry model accumulated from the

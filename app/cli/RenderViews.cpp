@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 
-#include "CommandLine.h"
 #include "RenderInput.h"
 #include "pvgrid/Error.h"
 #include "pvgrid/analysis/DenseVolume.h"
@@ -12,12 +11,11 @@
 #include "pvgrid/analysis/GradientArrows.h"
 #include "pvgrid/analysis/PathPreview.h"
 #include "pvgrid/analysis/Streamline.h"
+#include "pvgrid/scene/AnalysisLayers.h"
 
 namespace pvgrid::cli {
 namespace {
 
-/// Dense volumes of the map views are refused beyond this many cells (256 MiB of floats).
-constexpr std::size_t kMaxDenseCells = std::size_t(64) << 20;
 /// Streamlines of the gradient view: at most this many seeds.
 constexpr std::size_t kMaxSeeds = 32;
 
@@ -40,20 +38,14 @@ const VoxelGrid& mapOf(const ViewData& data, const char* view) {
 
 /// The cells of the map's bounds, cut at the height limit.
 CellBox clippedBounds(const VoxelGrid& grid, const std::optional<double>& clip_z) {
-  CellBox box = grid.bounds();
-  if (!box.isEmpty() && clip_z) {
-    const double top = std::floor(*clip_z / grid.resolution() - 0.5);
-    box.max.z =
-        static_cast<std::int32_t>(std::max<double>(box.min.z, std::min<double>(box.max.z, top)));
-  }
-  return box;
+  return clippedMapBounds(grid, clip_z);
 }
 
 /// The dense volume of the (clipped) map, padded by one unknown cell on every side.
 std::shared_ptr<DenseVolume> denseVolumeOf(const VoxelGrid& grid, const ViewOptions& options) {
   DenseExportOptions dense;
   dense.padding_cells = 1;
-  dense.max_cells = kMaxDenseCells;
+  dense.max_cells = kMaxAnalysisCells;
   return std::make_shared<DenseVolume>(
       exportDenseVolume(grid, clippedBounds(grid, options.clip_z), dense));
 }
@@ -175,43 +167,25 @@ SceneSpec isoScene(const ViewData& data, const ViewOptions& options) {
 
 SceneSpec gradientScene(const ViewData& data, const ViewOptions& options) {
   const VoxelGrid& grid = mapOf(data, "gradient");
-  const std::shared_ptr<DenseVolume> volume = denseVolumeOf(grid, options);
-  const GradientField field = computeGradient(*volume);
-  ArrowOptions arrow_options;
-  arrow_options.stride = 3;
-  arrow_options.min_magnitude = 0.35 * field.maxMagnitude();
-  auto arrows = std::make_shared<ArrowSamples>(sampleArrows(field, arrow_options));
+  // The same layers the workbench's map layers draw (scene/AnalysisLayers.h).
+  const AnalysisField field = analysisFieldOf(grid, options.clip_z);
+  const ArrowLayer arrow_layer = gradientArrowLayer(*field.gradient, {}, mapOr(options));
 
   SceneSpec scene;
   scene.voxels.push_back(contextVoxels(data, options, 0.25));
-  ArrowLayer arrow_layer;
-  arrow_layer.arrows = arrows;
-  arrow_layer.color_map = mapOr(options);
   scene.arrows.push_back(arrow_layer);
-
   // Field lines from a spread of the strongest samples, away from the obstacles.
-  std::vector<Eigen::Vector3d> seeds;
-  const std::size_t every = std::max<std::size_t>(1, arrows->size() / kMaxSeeds);
-  for (std::size_t i = 0; i < arrows->size(); i += every)
-    seeds.push_back(arrows->positions[i]);
-  StreamlineOptions line_options;
-  line_options.max_length = 2.0;
-  StreamlineLayer lines;
-  lines.lines =
-      std::make_shared<std::vector<Streamline>>(traceStreamlines(field, seeds, line_options));
-  scene.streamlines.push_back(lines);
+  scene.streamlines.push_back(
+      streamlineLayer(*field.gradient, spreadSeeds(*arrow_layer.arrows, kMaxSeeds)));
 
   // The path preview from stop 0 to the last stop integrated, when there are poses.
   if (data.dataset && data.step > 0) {
     const Eigen::Vector3d start = data.poses.at(0).position;
     const Eigen::Vector3d goal = data.poses.at(static_cast<std::size_t>(data.step)).position;
-    PathLayer path;
-    path.path = std::make_shared<PathPreview>(previewPath(*volume, field, start, goal));
-    path.goal = goal;
-    scene.paths.push_back(path);
+    scene.paths.push_back(pathPreviewLayer(field, start, goal));
   }
-  scene.title =
-      "gradient (-grad p), " + std::to_string(arrows->size()) + " arrows: " + data.subject;
+  scene.title = "gradient (-grad p), " + std::to_string(arrow_layer.arrows->size()) +
+                " arrows: " + data.subject;
   return scene;
 }
 
@@ -219,7 +193,9 @@ SceneSpec trajectoryScene(const ViewData& data, const ViewOptions& options) {
   const int last = data.step >= 0 ? data.step : static_cast<int>(data.dataset->stops.size()) - 1;
   TrajectoryLayer layer;
   layer.stops =
-      std::make_shared<std::vector<TrajectoryStop>>(odometryTrajectory(*data.dataset, last));
+      data.trajectory
+          ? data.trajectory
+          : std::make_shared<std::vector<TrajectoryStop>>(odometryTrajectory(*data.dataset, last));
   layer.sigma_scale = options.sigma_scale;
   SceneSpec scene;
   if (data.map)
@@ -267,21 +243,6 @@ std::vector<ViewInfo> parseViews(const std::string& text) {
     start = comma + 1;
   }
   return views;
-}
-
-SlicePlane parseSlicePlane(const std::string& text) {
-  const auto colon = text.find(':');
-  if (colon == std::string::npos)
-    throw InvalidArgument("--slice must be X,Y,Z:NX,NY,NZ (a point and a normal), got '" + text +
-                          "'");
-  const std::vector<double> p = parseNumberList(text.substr(0, colon), 3, "--slice point");
-  const std::vector<double> n = parseNumberList(text.substr(colon + 1), 3, "--slice normal");
-  SlicePlane plane;
-  plane.point = {p[0], p[1], p[2]};
-  plane.normal = {n[0], n[1], n[2]};
-  if (!(plane.normal.norm() > 0.0) || !plane.normal.allFinite())
-    throw InvalidArgument("--slice normal must not be zero");
-  return plane;
 }
 
 SceneSpec buildViewScene(const ViewInfo& view, const ViewData& data, const ViewOptions& options) {

@@ -68,12 +68,11 @@ struct ViewData {
   std::vector<Pose> poses;
   /// The last stop integrated into the map (-1: a map file).
   int step = -1;
+  /// The trajectory view's stops (prior, measurement, posterior); null: odometryTrajectory().
+  std::shared_ptr<const std::vector<TrajectoryStop>> trajectory;
   /// Label of the picture's subject ("stop 2", "8 stops", "map.pvg").
   std::string subject;
 };
-
-/// Parses "X,Y,Z:NX,NY,NZ" (point and normal, metres); throws InvalidArgument.
-SlicePlane parseSlicePlane(const std::string& text);
 
 /// The scene of one view. Throws InvalidArgument naming the view and the input when the view
 /// needs sweeps and the input has none.

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "pvgrid/Units.h"
+#include "pvgrid/pose/PoseDegrees.h"
 
 namespace pvgrid::cli {
 
@@ -18,11 +18,11 @@ RegistrationOptions registrationOptionsOf(const std::string& filter,
 }
 
 void addStepFields(nlohmann::ordered_json& j, const StepRecord& r) {
-  const Vector6d p = r.posterior.mean.toVector();
-  const Vector6d s = r.posterior.sigmas();
+  const Vector6d p = poseInDegrees(r.posterior.mean);
+  const Vector6d s = sigmasInDegrees(r.posterior);
   j["filter"] = r.filter;
-  j["pose"] = {p[0], p[1], p[2], radToDeg(p[3]), radToDeg(p[4]), radToDeg(p[5])};
-  j["pose_sigma"] = {s[0], s[1], s[2], radToDeg(s[3]), radToDeg(s[4]), radToDeg(s[5])};
+  j["pose"] = {p[0], p[1], p[2], p[3], p[4], p[5]};
+  j["pose_sigma"] = {s[0], s[1], s[2], s[3], s[4], s[5]};
   if (r.match.attempted && std::isfinite(r.match.fitness)) {
     j["match_fitness"] = r.match.fitness;
   } else {

@@ -13,16 +13,26 @@
 #include <QMimeData>
 #include <QSettings>
 #include <QStatusBar>
+#include <QSurfaceFormat>
+
+#include <tuple>
 
 #include <vtkVersion.h>
 
 #include "pvgrid/Version.h"
 #include "pvgrid/map/VoxelGrid.h"
+#include "pvgrid/widgets/CellPickPanel.h"
+#include "pvgrid/widgets/CursorProbe.h"
+#include "pvgrid/widgets/ExportActions.h"
+#include "pvgrid/widgets/MapLayersPanel.h"
 #include "pvgrid/widgets/OpenAction.h"
+#include "pvgrid/widgets/PlotsPanel.h"
+#include "pvgrid/widgets/PosesPanel.h"
 #include "pvgrid/widgets/RegistrationPanel.h"
 #include "pvgrid/widgets/SceneView.h"
-#include "pvgrid/widgets/ScreenshotAction.h"
 #include "pvgrid/widgets/SideBySideView.h"
+#include "pvgrid/widgets/SlicePanel.h"
+#include "pvgrid/widgets/SliceView2D.h"
 #include "pvgrid/widgets/StepperPanel.h"
 #include "pvgrid/widgets/ThresholdPanel.h"
 #include "pvgrid/widgets/WorkbenchSession.h"
@@ -42,15 +52,39 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   stepper_ = new StepperPanel(*session_, this);
   addDock(stepper_, tr("Registration steps"), "stepperDock", Qt::BottomDockWidgetArea);
   threshold_ = new ThresholdPanel(*session_, *views_, this);
-  addDock(threshold_, tr("Threshold"), "thresholdDock", Qt::RightDockWidgetArea);
+  QDockWidget* inspect =
+      addDock(threshold_, tr("Threshold"), "thresholdDock", Qt::RightDockWidgetArea);
   registration_ = new RegistrationPanel(*session_, this);
-  addDock(registration_, tr("Registration"), "registrationDock", Qt::RightDockWidgetArea);
+  QDockWidget* run =
+      addDock(registration_, tr("Registration"), "registrationDock", Qt::RightDockWidgetArea);
+  slice_view_ = new SliceView2D(this);  // the slice panel draws into it
+  slice_ = new SlicePanel(*session_, *views_, *slice_view_, this);
+  addDock(slice_view_, tr("Slice view"), "sliceViewDock", Qt::BottomDockWidgetArea);
+  pick_ = new CellPickPanel(*session_, *views_, this);
+  layers_ = new MapLayersPanel(*session_, *views_, this);
+  connect(pick_, &CellPickPanel::cellPicked, layers_, &MapLayersPanel::setPickedCell);
+  addDock(poses_ = new PosesPanel(*session_, this), tr("Poses"), "posesDock",
+          Qt::BottomDockWidgetArea);
+  plots_ = new PlotsPanel(*session_, this);
+  // Two tabbed groups on the right: looking at the map, and running the registration.
+  for (const auto& [panel, title, name] :
+       {std::tuple<QWidget*, QString, const char*>{slice_, tr("Slice"), "sliceDock"},
+        {pick_, tr("Pick a cell"), "pickDock"},
+        {layers_, tr("Map layers"), "mapLayersDock"}}) {
+    tabifyDockWidget(inspect, addDock(panel, title, name, Qt::RightDockWidgetArea));
+  }
+  tabifyDockWidget(run, addDock(plots_, tr("Plots"), "plotsDock", Qt::RightDockWidgetArea));
+  inspect->raise();
+  run->raise();
 
   open_ = new OpenAction(*session_, this);
   status_step_ = new QLabel(this);
   status_points_ = new QLabel(this);
   statusBar()->addWidget(status_step_);
   statusBar()->addPermanentWidget(status_points_);
+  auto* cursor = new QLabel(this);  // The surface point under the mouse, in either view.
+  statusBar()->addWidget(cursor);
+  connect(new CursorProbe(*views_, this), &CursorProbe::textChanged, cursor, &QLabel::setText);
   connect(session_, &WorkbenchSession::stepChanged, this, &MainWindow::refreshStatus);
   connect(session_, &WorkbenchSession::stepCompleted, this, [this] {
     if (ceiling_hidden_)
@@ -70,8 +104,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 
 MainWindow::~MainWindow() = default;
 
-void MainWindow::addDock(QWidget* panel, const QString& title, const char* name,
-                         Qt::DockWidgetArea area) {
+QDockWidget* MainWindow::addDock(QWidget* panel, const QString& title, const char* name,
+                                 Qt::DockWidgetArea area) {
   auto* dock = new QDockWidget(title, this);
   dock->setObjectName(name);
   dock->setWidget(panel);
@@ -79,6 +113,7 @@ void MainWindow::addDock(QWidget* panel, const QString& title, const char* name,
                     QDockWidget::DockWidgetClosable);
   addDockWidget(area, dock);
   panels_menu_->addAction(dock->toggleViewAction());
+  return dock;
 }
 
 void MainWindow::setCeilingHidden(bool hidden) {
@@ -100,15 +135,7 @@ void MainWindow::buildMenus() {
   recent_menu_ = file->addMenu(tr("Open &recent"));
   refreshRecentMenu();
   file->addSeparator();
-  file->addAction(tr("Save &screenshot of the window..."), this, [this] {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Screenshot"), "pvgrid.png",
-                                                      tr("PNG images (*.png)"));
-    if (path.isEmpty())
-      return;
-    const QString error = saveWindowScreenshot(*this, path);
-    if (!error.isEmpty())
-      QMessageBox::critical(this, tr("Screenshot"), error);
-  });
+  (new ExportActions(*session_, *views_, *this, this))->addTo(file);
   file->addSeparator();
   file->addAction(tr("&Quit"), this, &QWidget::close, QKeySequence::Quit);
 
@@ -131,6 +158,11 @@ void MainWindow::buildMenus() {
   link->setCheckable(true);
   link->setChecked(true);
   connect(link, &QAction::toggled, views_, &SideBySideView::setCamerasLinked);
+  QAction* smooth = view->addAction(tr("Smooth &edges (multisampling; after a restart)"));
+  smooth->setCheckable(true);
+  smooth->setChecked(QSurfaceFormat::defaultFormat().samples() > 0);
+  connect(smooth, &QAction::toggled, this,
+          [](bool on) { QSettings().setValue("view/antialiasing", on); });
 
   QMenu* step = menuBar()->addMenu(tr("&Step"));
   step->addAction(tr("&First"), stepper_, &StepperPanel::first, QKeySequence(Qt::Key_Home));
@@ -156,7 +188,7 @@ void MainWindow::refreshRecentMenu() {
 
 void MainWindow::refreshStatus() {
   const int n = session_->stepCount();
-  status_step_->setText(n ? tr("step %1 of %2").arg(session_->currentStep() + 1).arg(n)
+  status_step_->setText(n ? tr("step %1 of steps 0-%2").arg(session_->currentStep()).arg(n - 1)
                           : tr("nothing open: File > Open, or drop a dataset here"));
   status_points_->setText(n ? tr("%1 points in this stop, %2 cells shown")
                                   .arg(views_->cloudView().pointCount())

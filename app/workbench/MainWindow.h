@@ -6,14 +6,21 @@
 #include <QMainWindow>
 
 namespace pvgrid::widgets {
+class CellPickPanel;
+class MapLayersPanel;
 class OpenAction;
+class PlotsPanel;
+class PosesPanel;
 class RegistrationPanel;
 class ThresholdPanel;
 class SideBySideView;
+class SlicePanel;
+class SliceView2D;
 class StepperPanel;
 class WorkbenchSession;
 }  // namespace pvgrid::widgets
 
+class QDockWidget;
 class QLabel;
 class QMenu;
 
@@ -38,6 +45,18 @@ class MainWindow : public QMainWindow {
   widgets::ThresholdPanel& thresholdPanel() const { return *threshold_; }
   /// The registration options panel.
   widgets::RegistrationPanel& registrationPanel() const { return *registration_; }
+  /// The poses table and the plots of the steps.
+  widgets::PosesPanel& posesPanel() const { return *poses_; }
+  /// See posesPanel().
+  widgets::PlotsPanel& plotsPanel() const { return *plots_; }
+  /// The "Pick a cell" panel.
+  widgets::CellPickPanel& pickPanel() const { return *pick_; }
+  /// The map layers panel (arrows, streamlines, path, trajectory).
+  widgets::MapLayersPanel& mapLayersPanel() const { return *layers_; }
+  /// The slice panel (plane presets, offset, the plane widget in the map view).
+  widgets::SlicePanel& slicePanel() const { return *slice_; }
+  /// The 2D view of the slice.
+  widgets::SliceView2D& sliceView() const { return *slice_view_; }
   /// Hides (or shows again) the top of the map and the clouds: a room's ceiling.
   void setCeilingHidden(bool hidden);
 
@@ -48,7 +67,8 @@ class MainWindow : public QMainWindow {
 
  private:
   void buildMenus();
-  void addDock(QWidget* panel, const QString& title, const char* name, Qt::DockWidgetArea area);
+  QDockWidget* addDock(QWidget* panel, const QString& title, const char* name,
+                       Qt::DockWidgetArea area);
   void refreshRecentMenu();
   void refreshStatus();
   void showAbout();
@@ -59,6 +79,12 @@ class MainWindow : public QMainWindow {
   widgets::OpenAction* open_ = nullptr;
   widgets::ThresholdPanel* threshold_ = nullptr;
   widgets::RegistrationPanel* registration_ = nullptr;
+  widgets::PosesPanel* poses_ = nullptr;
+  widgets::PlotsPanel* plots_ = nullptr;
+  widgets::CellPickPanel* pick_ = nullptr;
+  widgets::MapLayersPanel* layers_ = nullptr;
+  widgets::SlicePanel* slice_ = nullptr;
+  widgets::SliceView2D* slice_view_ = nullptr;
   QMenu* panels_menu_ = nullptr;
   bool ceiling_hidden_ = false;
   QMenu* recent_menu_ = nullptr;

@@ -1,24 +1,29 @@
 // pvgrid-workbench: the desktop program. Also scriptable for documentation, tests and bug
 // reports: pvgrid-workbench INPUT [--step K] [--filter F] [--threshold P_MIN:P_MAX]
-// [--resolution R] [--hide-ceiling] [--screenshot FILE.png] [--size WxH] [--quit].
+// [--resolution R] [--hide-ceiling] [--slice X,Y,Z:NX,NY,NZ] [--screenshot FILE.png] [--size WxH]
+// [--quit].
 
-#include <QVTKOpenGLNativeWidget.h>
 #include <QApplication>
 #include <QCommandLineParser>
-#include <QSurfaceFormat>
+#include <QIcon>
+#include <QSettings>
 #include <QTimer>
 
 #include <algorithm>
 #include <cstdio>
+#include <optional>
 
 #include "MainWindow.h"
 #include "pvgrid/Version.h"
 #include "pvgrid/pose/PoseFilter.h"
+#include "pvgrid/scene/MapLayers.h"
 #include "pvgrid/scene/SceneSpec.h"
 #include "pvgrid/widgets/OpenAction.h"
 #include "pvgrid/widgets/RegistrationPanel.h"
 #include "pvgrid/widgets/ScreenshotAction.h"
+#include "pvgrid/widgets/SlicePanel.h"
 #include "pvgrid/widgets/ThresholdPanel.h"
+#include "pvgrid/widgets/ViewGraphics.h"
 #include "pvgrid/widgets/WorkbenchSession.h"
 
 namespace {
@@ -31,11 +36,16 @@ void fail(const QString& message) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
   QApplication app(argc, argv);
   QApplication::setOrganizationName("pvgrid");
   QApplication::setApplicationName("pvgrid-workbench");
   QApplication::setApplicationVersion(pvgrid::version());
+  QGuiApplication::setDesktopFileName("io.github.pvgrid.Workbench");
+  QApplication::setWindowIcon(QIcon::fromTheme("io.github.pvgrid.Workbench"));
+  // Multisampling: the saved choice, else on for hardware OpenGL only (View > Smooth edges).
+  const QVariant smooth = QSettings().value("view/antialiasing");
+  pvgrid::widgets::setupViewGraphics(smooth.isValid() ? std::optional<bool>(smooth.toBool())
+                                                      : std::nullopt);
 
   QCommandLineParser parser;
   parser.setApplicationDescription(
@@ -55,7 +65,12 @@ int main(int argc, char** argv) {
                                      "P_MIN:P_MAX");
   const QCommandLineOption resolution("resolution", "map resolution in metres (default 0.05)", "R");
   const QCommandLineOption hide_ceiling("hide-ceiling", "hide the top of the map (a ceiling)");
-  parser.addOptions({step, filter, threshold, resolution, hide_ceiling, screenshot, size, quit});
+  const QCommandLineOption slice("slice",
+                                 "slice the map on the plane through X,Y,Z (metres) with normal "
+                                 "NX,NY,NZ, as pvgrid render --slice",
+                                 "X,Y,Z:NX,NY,NZ");
+  parser.addOptions(
+      {step, filter, threshold, resolution, hide_ceiling, slice, screenshot, size, quit});
   parser.process(app);
 
   pvgrid::workbench::MainWindow window;
@@ -104,6 +119,14 @@ int main(int argc, char** argv) {
     }
     window.thresholdPanel().setRange(p_min, p_max);
   }
+  std::optional<pvgrid::SlicePlane> slice_plane;
+  if (parser.isSet(slice)) {
+    try {
+      slice_plane = pvgrid::parseSlicePlane(parser.value(slice).toStdString());
+    } catch (const std::exception& e) {
+      fail(e.what());
+    }
+  }
   const bool scripted = parser.isSet(screenshot) || parser.isSet(quit) || parser.isSet(step);
   const QStringList inputs = parser.positionalArguments();
   if (inputs.size() > 1)
@@ -130,6 +153,11 @@ int main(int argc, char** argv) {
                .arg(parser.value(step)));
     }
     window.session().setCurrentStep(k);
+  }
+  if (slice_plane) {
+    window.slicePanel().setPlane(slice_plane->point, slice_plane->normal);
+    if (scripted)
+      window.slicePanel().waitForSlice();
   }
   if (parser.isSet(screenshot) || parser.isSet(quit)) {
     QTimer::singleShot(300, &window, [&] {

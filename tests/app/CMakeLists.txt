@@ -58,6 +58,24 @@ add_test(NAME render_rejects_unknown_view
                  --out ${PROJECT_BINARY_DIR}/golden/unused.png --view clouds)
 set_tests_properties(render_rejects_unknown_view PROPERTIES ENVIRONMENT "DISPLAY="
   PASS_REGULAR_EXPRESSION "unknown view 'clouds' in --view \\(valid: cloud, voxels, gradient, slice, iso, trajectory\\)")
+# --steps --filter: each step registered by the session (two stops at 0.2 m keep it quick).
+add_test(NAME render_steps_registered
+         COMMAND pvgrid render ${PROJECT_SOURCE_DIR}/sample_data/box-room --steps --side-by-side
+                 --filter rbf --stop 1 --resolution 0.2 --size 320x160
+                 --out ${PROJECT_BINARY_DIR}/golden/steps-registered)
+set_tests_properties(render_steps_registered PROPERTIES ENVIRONMENT "DISPLAY="
+  PASS_REGULAR_EXPRESSION "wrote [^\n]*step_000.png\nwrote [^\n]*step_001.png")
+add_test(NAME render_rejects_filter_on_map
+         COMMAND pvgrid render ${PROJECT_BINARY_DIR}/golden/box-room-0.1.pvg --filter rbf
+                 --out ${PROJECT_BINARY_DIR}/golden/unused.png)
+set_tests_properties(render_rejects_filter_on_map PROPERTIES ENVIRONMENT "DISPLAY="
+  FIXTURES_REQUIRED render_map
+  PASS_REGULAR_EXPRESSION "--filter needs the sweeps of a dataset, but [^ ]*box-room-0.1.pvg is a map file")
+add_test(NAME render_rejects_unknown_filter
+         COMMAND pvgrid render ${PROJECT_SOURCE_DIR}/sample_data/box-room --filter kalman
+                 --out ${PROJECT_BINARY_DIR}/golden/unused.png)
+set_tests_properties(render_rejects_unknown_filter PROPERTIES ENVIRONMENT "DISPLAY="
+  PASS_REGULAR_EXPRESSION "kalman")
 
 # pvgrid_add_cli_test(NAME <name> SOURCES <files>): a QtTest that runs the built `pvgrid`
 # (tests/support/RunPvgrid.h), with DISPLAY unset.
@@ -84,9 +102,17 @@ target_link_libraries(test_app_eval PRIVATE pvgrid::scene)
 
 # pvgrid export: every output read back (VTK readers, liboctomap for .bt).
 pvgrid_add_cli_test(NAME test_app_export SOURCES TestExportCommand.cpp)
-target_link_libraries(test_app_export PRIVATE pvgrid::core VTK::IOGeometry VTK::IOPLY VTK::IOXML
-                                              VTK::CommonDataModel)
+target_link_libraries(test_app_export PRIVATE pvgrid::scene pvgrid::core VTK::IOGeometry VTK::IOPLY
+                                              VTK::IOXML VTK::CommonDataModel)
 if(PVGRID_WITH_OCTOMAP)
   target_include_directories(test_app_export SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
   target_link_libraries(test_app_export PRIVATE ${OCTOMAP_LIBRARIES})
+endif()
+
+# The whole workbench window at a fixed size (pvgrid-workbench's scripted start), under the X
+# server of the test command; fresh settings.
+if(PVGRID_BUILD_GUI)
+  pvgrid_add_window_golden_test(NAME workbench_window TOLERANCE 0.02  # text antialiasing, points
+    ARGS ${PROJECT_SOURCE_DIR}/sample_data/box-room --resolution 0.1 --step 2 --hide-ceiling
+         --size 1280x800 --quit)
 endif()

@@ -28,6 +28,7 @@
 #include <octomap/OcTree.h>
 #endif
 
+#include "ExportReadBack.h"
 #include "RunPvgrid.h"
 #include "TestData.h"
 #include "pvgrid/analysis/DenseVolume.h"
@@ -36,43 +37,14 @@
 
 using namespace pvgrid;
 using pvgrid::test::CliRun;
+using pvgrid::test::readAll;
 using pvgrid::test::runPvgrid;
+using pvgrid::test::u32At;
 
 namespace {
 
 /// Valid returns of sample_data/box-room (sample_data/README.md).
 constexpr std::size_t kSamplePoints = 1562227;
-
-std::string readAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-std::uint32_t u32At(const std::string& bytes, std::size_t offset) {
-  std::uint32_t v = 0;
-  for (int i = 3; i >= 0; --i)
-    v = (v << 8) | static_cast<std::uint8_t>(bytes[offset + i]);
-  return v;
-}
-
-/// Exposed faces of the occupied cells, counted directly from the grid: faces toward a cell
-/// that is not occupied.
-std::size_t exposedOccupiedFaces(const VoxelGrid& grid) {
-  std::unordered_set<VoxelKey, VoxelKeyHash> occupied;
-  grid.forEachCell([&](const VoxelKey& key, float l) {
-    if (grid.stateOfLogOdds(l) == CellState::Occupied)
-      occupied.insert(key);
-  });
-  const VoxelKey steps[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-  std::size_t faces = 0;
-  for (const VoxelKey& key : occupied) {
-    for (const VoxelKey& step : steps)
-      faces += occupied.count(key + step) == 0 ? 1 : 0;
-  }
-  return faces;
-}
 
 QStringList temporaryFiles(const QString& dir) {
   return QDir(dir).entryList({"*.tmp-*"}, QDir::Files);
@@ -113,7 +85,7 @@ class TestExportCommand : public QObject {
   }
   void stlHoldsTwoTrianglesPerExposedFace() {
     const VoxelGrid grid = loadMap(pvg_);
-    const std::size_t faces = exposedOccupiedFaces(grid);
+    const std::size_t faces = test::exposedFaces(grid);
     QVERIFY(faces > 1000);
     vtkNew<vtkSTLReader> reader;
     reader->SetFileName(file("faces.stl").c_str());

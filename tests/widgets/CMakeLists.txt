@@ -13,9 +13,28 @@ pvgrid_add_qtest(NAME test_widgets_scene_export SOURCES scene/TestExport.cpp
                       nlohmann_json::nlohmann_json)
 
 if(PVGRID_BUILD_GUI)
-  # The workbench's widgets, under the X server of xvfb-run (VTK's Qt widget needs GLX).
-  pvgrid_add_qtest(NAME test_widgets_qt SOURCES qt/TestWorkbenchViews.cpp
-                   LIBS pvgrid::widgets pvgrid::core VTK::GUISupportQt GUI)
-  vtk_module_autoinit(TARGETS test_widgets_qt MODULES VTK::RenderingOpenGL2
-                      VTK::InteractionStyle VTK::RenderingFreeType)
+  # pvgrid_add_gui_test(NAME <name> SOURCES <files> [LIBS <libs>]): a QtTest of the workbench's
+  # widgets, run under the X server of xvfb-run (VTK's Qt widget needs GLX).
+  function(pvgrid_add_gui_test)
+    cmake_parse_arguments(ARG "" "NAME" "SOURCES;LIBS" ${ARGN})
+    pvgrid_add_qtest(NAME ${ARG_NAME} SOURCES ${ARG_SOURCES}
+                     LIBS pvgrid::widgets pvgrid::core VTK::GUISupportQt ${ARG_LIBS} GUI)
+    vtk_module_autoinit(TARGETS ${ARG_NAME} MODULES VTK::RenderingOpenGL2
+                        VTK::InteractionStyle VTK::RenderingFreeType)
+  endfunction()
+
+  # Session, stepping, threshold, opening, cancel: the views against the core.
+  pvgrid_add_gui_test(NAME test_widgets_qt SOURCES qt/TestWorkbenchViews.cpp)
+  # Picking a cell, the cursor probe and the map layers against the core, on 4 registered stops.
+  pvgrid_add_gui_test(NAME test_widgets_qt_pick SOURCES qt/TestCellPick.cpp
+                      LIBS VTK::RenderingCore)
+  # File > Export (ExportActions): every export read back, screenshots re-rendered at a scale.
+  pvgrid_add_gui_test(NAME test_widgets_qt_export SOURCES qt/TestExportActions.cpp
+                      LIBS pvgrid::scene VTK::IOGeometry VTK::IOPLY VTK::IOXML
+                           VTK::CommonDataModel)
+  # The poses table and the plots, after registering the first stops of the sample.
+  pvgrid_add_gui_test(NAME test_widgets_qt_poses SOURCES qt/TestPosesPlots.cpp)
+  # The slice panel and its 2D view against the core's sliceGrid, on a map-only session.
+  pvgrid_add_gui_test(NAME test_widgets_qt_slice SOURCES qt/TestSlicePanel.cpp
+                      LIBS VTK::RenderingCore)
 endif()

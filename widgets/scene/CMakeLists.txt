@@ -4,6 +4,7 @@
 # used by the offscreen renderer and the GUI are in include/pvgrid/scene/vtk/ and only
 # forward-declare VTK classes.
 add_library(pvgrid_scene STATIC
+  src/AnalysisLayers.cpp
   src/ArrowActor.cpp
   src/Camera.cpp
   src/CloudActor.cpp
@@ -14,7 +15,9 @@ add_library(pvgrid_scene STATIC
   src/Image.cpp
   src/IsoSurface.cpp
   src/IsoSurfaceActor.cpp
+  src/LayerCache.cpp
   src/LayerProps.cpp
+  src/LevelOfDetail.cpp
   src/SceneBuilder.cpp
   src/SceneSpec.cpp
   src/SliceActor.cpp
@@ -25,9 +28,12 @@ add_library(pvgrid_scene STATIC
 )
 add_library(pvgrid::scene ALIAS pvgrid_scene)
 # Exports for other programs (`pvgrid export`, Export.h): meshes, dense volumes, cell lists.
-target_sources(pvgrid_scene PRIVATE src/ExportCells.cpp src/ExportGltf.cpp src/ExportMesh.cpp
+target_sources(pvgrid_scene PRIVATE src/ExportCells.cpp src/ExportFiles.cpp src/ExportGltf.cpp src/ExportMesh.cpp
                                     src/ExportMeshFiles.cpp src/ExportVolume.cpp)
 target_link_libraries(pvgrid_scene PRIVATE VTK::IOXML nlohmann_json::nlohmann_json)
+# The evaluation report (Report.h) of `pvgrid eval` and the workbench, with its own PNG plots.
+target_sources(pvgrid_scene PRIVATE src/report/BitmapFont.cpp src/report/Plot.cpp
+                                    src/report/Report.cpp)
 target_include_directories(pvgrid_scene PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

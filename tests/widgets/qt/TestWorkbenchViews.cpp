@@ -1,8 +1,8 @@
-#include <QVTKOpenGLNativeWidget.h>
 #include <QApplication>
 #include <QElapsedTimer>
-#include <QSurfaceFormat>
 #include <QtTest>
+
+#include "GuiTestMain.h"
 
 #include <memory>
 
@@ -208,11 +208,5 @@ class TestWorkbenchViews : public QObject {
   }
 };
 
-int main(int argc, char** argv) {
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
-  QApplication app(argc, argv);
-  QApplication::setOrganizationName("pvgrid-tests");
-  TestWorkbenchViews test;
-  return QTest::qExec(&test, argc, argv);
-}
+PVGRID_GUI_TEST_MAIN(TestWorkbenchViews)
 #include "TestWorkbenchViews.moc"

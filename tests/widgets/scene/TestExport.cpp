@@ -27,6 +27,7 @@
 #include <vtkXMLImageDataReader.h>
 #include <nlohmann/json.hpp>
 
+#include "ExportReadBack.h"
 #include "TestData.h"
 #include "pvgrid/Error.h"
 #include "pvgrid/analysis/DenseVolume.h"
@@ -34,6 +35,10 @@
 #include "pvgrid/scene/Export.h"
 
 using namespace pvgrid;
+using pvgrid::test::base64Decode;
+using pvgrid::test::f32At;
+using pvgrid::test::readAll;
+using pvgrid::test::u32At;
 
 namespace {
 
@@ -57,46 +62,6 @@ VoxelGrid gridOf(const std::vector<std::pair<VoxelKey, double>>& cells) {
 /// Two face-adjacent occupied cells along x (10 exposed faces).
 VoxelGrid pairGrid(double p0 = 0.9, double p1 = 0.9) {
   return gridOf({{{0, 0, 0}, p0}, {{1, 0, 0}, p1}});
-}
-
-std::string readAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-std::uint32_t u32At(const std::string& bytes, std::size_t offset) {
-  std::uint32_t v = 0;
-  for (int i = 3; i >= 0; --i)
-    v = (v << 8) | static_cast<std::uint8_t>(bytes[offset + i]);
-  return v;
-}
-
-float f32At(const std::string& bytes, std::size_t offset) {
-  const std::uint32_t v = u32At(bytes, offset);
-  float f = 0.0f;
-  std::memcpy(&f, &v, sizeof f);
-  return f;
-}
-
-std::string base64Decode(const std::string& text) {
-  static const std::string kAlphabet =
-      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string bytes;
-  std::uint32_t acc = 0;
-  int bits = 0;
-  for (char c : text) {
-    if (c == '=')
-      break;
-    acc = (acc << 6) | static_cast<std::uint32_t>(kAlphabet.find(c));
-    bits += 6;
-    if (bits >= 8) {
-      bits -= 8;
-      bytes.push_back(static_cast<char>((acc >> bits) & 0xFF));
-    }
-  }
-  return bytes;
 }
 
 /// Checks a glTF document against its binary buffer: views inside the buffer, accessor counts,
@@ -167,14 +132,6 @@ void readGltfWithVtk(const std::string& path, vtkIdType& triangles, vtkIdType& p
     poly->GetBounds(bounds);
   }
   it->Delete();
-}
-
-std::vector<std::string> lines(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);)
-    out.push_back(line);
-  return out;
 }
 
 }  // namespace
@@ -389,7 +346,7 @@ class TestExport : public QObject {
     const std::vector<VoxelKey> cells = selectCells(grid, parseCellThreshold("0.69:1"));
     const std::string path = test::temporaryDirectory("export-csv") + "/cells.csv";
     writeCellsCsv(grid, cells, path);
-    const std::vector<std::string> rows = lines(readAll(path));
+    const std::vector<std::string> rows = test::textLines(readAll(path));
     QCOMPARE(rows.size(), std::size_t(5));
     QCOMPARE(rows[0], std::string("x,y,z,p"));
     // z, then y, then x.

@@ -13,6 +13,7 @@
 
 #include "pvgrid/Error.h"
 #include "pvgrid/io/DatasetReader.h"
+#include "pvgrid/map/MapFiles.h"
 #include "pvgrid/widgets/QtProgress.h"
 #include "pvgrid/widgets/WorkbenchSession.h"
 
@@ -21,16 +22,31 @@ namespace {
 
 constexpr int kMaxRecent = 10;
 
-/// The result of loading on a worker thread: a dataset or an error message.
+/// The result of loading on a worker thread: a dataset, a map file's grid, or an error message.
 struct LoadResult {
   std::shared_ptr<const Dataset> dataset;
+  std::shared_ptr<const VoxelGrid> map;
   QString error;
+
+  bool loaded() const { return dataset || map; }
+  void applyTo(WorkbenchSession& session, const QString& path) const {
+    if (map) {
+      session.setMap(map, path);
+    } else {
+      session.setDataset(dataset, path);
+    }
+  }
 };
 
 LoadResult load(const QString& path, Progress& progress) {
   LoadResult result;
   try {
-    result.dataset = std::make_shared<const Dataset>(loadDataset(path.toStdString(), progress));
+    const std::string file = path.toStdString();
+    if (isMapFile(file)) {
+      result.map = std::make_shared<const VoxelGrid>(readMapFile(file));
+    } else {
+      result.dataset = std::make_shared<const Dataset>(loadDataset(file, progress));
+    }
   } catch (const Cancelled&) {
     result.error = QObject::tr("Opening %1 was cancelled.").arg(path);
   } catch (const std::exception& e) {
@@ -50,9 +66,9 @@ OpenAction::OpenAction(WorkbenchSession& session, QWidget* dialog_parent)
 
 QString OpenAction::openBlocking(WorkbenchSession& session, const QString& path) {
   LoadResult result = load(path, nullProgress());
-  if (!result.dataset)
+  if (!result.loaded())
     return result.error;
-  session.setDataset(result.dataset, path);
+  result.applyTo(session, path);
   rememberRecent(path);
   return {};
 }
@@ -76,13 +92,13 @@ void OpenAction::open(const QString& path) {
     const LoadResult result = watcher->result();
     watcher->deleteLater();
     dialog->deleteLater();
-    if (!result.dataset) {
+    if (!result.loaded()) {
       if (!progress->isCancelled())
         report_error(result.error);
       emit finished(false);
       return;
     }
-    session_.setDataset(result.dataset, path);
+    result.applyTo(session_, path);
     rememberRecent(path);
     emit finished(true);
   });
@@ -90,10 +106,11 @@ void OpenAction::open(const QString& path) {
 }
 
 void OpenAction::chooseAndOpen() {
-  QFileDialog dialog(dialog_parent_, tr("Open a dataset, 3DTK folder, sweep or cloud"));
+  QFileDialog dialog(dialog_parent_, tr("Open a dataset, 3DTK folder, sweep, cloud or map"));
   dialog.setFileMode(QFileDialog::AnyFile);
   dialog.setNameFilters(
-      {tr("pvgrid inputs (dataset.json *.csv *.pcd *.ply *.xyz *.txt *.3d)"), tr("All files (*)")});
+      {tr("pvgrid inputs (dataset.json *.csv *.pcd *.ply *.xyz *.txt *.3d *.pvg *.bt *.ot)"),
+       tr("Maps (*.pvg *.bt *.ot)"), tr("All files (*)")});
   dialog.setOption(QFileDialog::DontUseNativeDialog, false);
   if (dialog.exec() != QDialog::Accepted || dialog.selectedFiles().isEmpty())
     return;

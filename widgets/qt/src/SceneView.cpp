@@ -6,13 +6,19 @@
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkNew.h>
+#include <vtkProp.h>
 #include <vtkPropCollection.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
+#include <QElapsedTimer>
 #include <QVBoxLayout>
 
+#include <vector>
+
 #include "pvgrid/scene/vtk/Camera.h"
+#include "pvgrid/scene/vtk/LayerCache.h"
+#include "pvgrid/scene/vtk/LevelOfDetail.h"
 #include "pvgrid/scene/vtk/SceneBuilder.h"
 
 namespace pvgrid::widgets {
@@ -23,7 +29,20 @@ struct SceneView::Private {
   vtkNew<vtkRenderer> renderer;
   vtkSmartPointer<vtkCamera> own_camera;
   Aabb bounds;
+  /// Built cloud and voxel layers of recent scenes (stepping back and forth reuses them).
+  LayerCache cache{24};
+  /// The props each overlay added to the renderer.
+  std::map<std::string, std::vector<vtkSmartPointer<vtkProp>>> overlay_props;
 };
+
+namespace {
+
+bool isEmpty(const SceneSpec& s) {
+  return s.clouds.empty() && s.voxels.empty() && s.arrows.empty() && s.streamlines.empty() &&
+         s.paths.empty() && s.slices.empty() && s.iso_surfaces.empty() && s.trajectories.empty();
+}
+
+}  // namespace
 
 SceneView::SceneView(QWidget* parent) : QWidget(parent), d_(std::make_unique<Private>()) {
   auto* layout = new QVBoxLayout(this);
@@ -42,6 +61,18 @@ SceneView::SceneView(QWidget* parent) : QWidget(parent), d_(std::make_unique<Pri
     emit static_cast<SceneView*>(client)->cameraInteraction();
   });
   d_->window->GetInteractor()->AddObserver(vtkCommand::InteractionEvent, on_interaction);
+  vtkNew<vtkCallbackCommand> on_start;
+  on_start->SetClientData(this);
+  on_start->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
+    static_cast<SceneView*>(client)->beginInteraction();
+  });
+  d_->window->GetInteractor()->AddObserver(vtkCommand::StartInteractionEvent, on_start);
+  vtkNew<vtkCallbackCommand> on_end;
+  on_end->SetClientData(this);
+  on_end->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
+    static_cast<SceneView*>(client)->endInteraction();
+  });
+  d_->window->GetInteractor()->AddObserver(vtkCommand::EndInteractionEvent, on_end);
   d_->window->GetInteractor()->AddObserver(vtkCommand::MouseWheelForwardEvent, on_interaction,
                                            -1.0f);
   d_->window->GetInteractor()->AddObserver(vtkCommand::MouseWheelBackwardEvent, on_interaction,
@@ -52,6 +83,9 @@ SceneView::~SceneView() = default;
 
 void SceneView::showScene(const SceneSpec& spec, bool refit) {
   spec_ = spec;
+  for (VoxelLayer& layer : spec_.voxels)
+    layer.level_of_detail = lod_enabled_;
+  coarse_shown_ = false;
   d_->renderer->RemoveAllViewProps();
   const SceneBuilder builder;
   const int w = std::max(1, d_->widget->width());
@@ -59,15 +93,60 @@ void SceneView::showScene(const SceneSpec& spec, bool refit) {
   vtkSmartPointer<vtkCamera> camera = d_->renderer->GetActiveCamera();
   vtkNew<vtkCamera> saved;
   saved->DeepCopy(camera);
-  const SceneSummary summary = builder.populate(*d_->renderer, spec, w, h);
+  const SceneSummary summary = builder.populate(*d_->renderer, spec_, w, h, &d_->cache);
+  for (const auto& entry : overlays_)
+    addOverlayProps(entry.first);
   points_ = summary.points;
   d_->bounds = summary.bounds;
-  if (fitted_ && !refit) {
+  // A scene without data (a map file alone leaves the cloud view empty) never moves the camera,
+  // which linked views share.
+  if ((fitted_ && !refit) || summary.bounds.isEmpty()) {
     camera->DeepCopy(saved);
     d_->renderer->ResetCameraClippingRange();
   }
   fitted_ = fitted_ || !summary.bounds.isEmpty();
   render();
+}
+
+void SceneView::setOverlay(const std::string& name, const SceneSpec& overlay) {
+  for (const auto& prop : d_->overlay_props[name])
+    d_->renderer->RemoveViewProp(prop);
+  d_->overlay_props.erase(name);
+  if (isEmpty(overlay)) {
+    overlays_.erase(name);
+  } else {
+    SceneSpec bare = overlay;
+    bare.title.clear();
+    bare.show_axes = false;
+    bare.show_scalar_bar = false;
+    overlays_[name] = std::move(bare);
+    addOverlayProps(name);
+  }
+  render();
+}
+
+SceneSpec SceneView::overlay(const std::string& name) const {
+  const auto it = overlays_.find(name);
+  return it == overlays_.end() ? SceneSpec{} : it->second;
+}
+
+void SceneView::addOverlayProps(const std::string& name) {
+  // Built in a scratch renderer, then moved over: the view's camera and background stay as
+  // they are, and the overlay's props are known for removing them later.
+  vtkNew<vtkRenderer> scratch;
+  const SceneBuilder builder;
+  builder.populate(*scratch, overlays_.at(name), std::max(1, d_->widget->width()),
+                   std::max(1, d_->widget->height()));
+  auto& props = d_->overlay_props[name];
+  props.clear();
+  vtkPropCollection* collection = scratch->GetViewProps();
+  collection->InitTraversal();
+  while (vtkProp* prop = collection->GetNextProp())
+    props.emplace_back(prop);
+  for (const auto& prop : props) {
+    scratch->RemoveViewProp(prop);
+    d_->renderer->AddViewProp(prop);
+  }
 }
 
 void SceneView::setCameraPreset(CameraPreset preset) {
@@ -97,10 +176,45 @@ vtkRenderer* SceneView::renderer() const {
   return d_->renderer;
 }
 
+vtkRenderWindowInteractor* SceneView::interactor() const {
+  return d_->window->GetInteractor();
+}
+
 void SceneView::render() {
   d_->renderer->ResetCameraClippingRange();
-  d_->widget->renderWindow()->Render();
+  if (coarse_shown_) {
+    d_->widget->renderWindow()->Render();
+  } else {
+    // Still frames are timed to the end of drawing (software OpenGL draws asynchronously).
+    QElapsedTimer timer;
+    timer.start();
+    d_->widget->renderWindow()->Render();
+    d_->window->WaitForCompletion();
+    last_still_ms_ = static_cast<double>(timer.nsecsElapsed()) * 1e-6;
+  }
   d_->widget->update();
+}
+
+void SceneView::setLevelOfDetail(bool enabled, double budget_ms) {
+  lod_budget_ms_ = budget_ms;
+  if (enabled == lod_enabled_)
+    return;
+  lod_enabled_ = enabled;
+  showScene(spec_, false);
+}
+
+void SceneView::beginInteraction() {
+  if (!lod_enabled_ || coarse_shown_ || last_still_ms_ <= lod_budget_ms_)
+    return;
+  coarse_shown_ = selectCoarseDetail(*d_->renderer, true) > 0;
+}
+
+void SceneView::endInteraction() {
+  if (!coarse_shown_)
+    return;
+  selectCoarseDetail(*d_->renderer, false);
+  coarse_shown_ = false;
+  render();
 }
 
 QImage SceneView::grabImage(double scale) {

@@ -77,15 +77,11 @@ SceneSpec SideBySideView::cloudScene(int step) const {
     return spec;
   CloudLayer layer;
   layer.cloud = session_.stopCloudWorld(step);
-  if (max_z_) {
-    auto clipped = std::make_shared<Cloud>();
-    const Cloud& all = *layer.cloud;
-    for (std::size_t i = 0; i < all.size(); ++i) {
-      if (all.points[i].z() <= *max_z_)
-        clipped->add(all.points[i], all.origins[i], all.kinds[i]);
-    }
-    layer.cloud = clipped;
+  if (!layer.cloud) {
+    spec.title = "no sweeps: a map file alone";
+    return spec;
   }
+  layer.max_z = max_z_;
   layer.color_by = ColorBy::Height;
   layer.name = "height";
   spec.clouds.push_back(layer);
@@ -105,8 +101,11 @@ SceneSpec SideBySideView::mapScene(int step) const {
     layer.show_free = show_free_;
     layer.show_unknown = show_unknown_;
     spec.voxels.push_back(layer);
-    const StepRecord& record = session_.result(step)->record;
-    spec.title = "map after step " + std::to_string(step) + " (" + record.filter + ")";
+    if (const StepResult* result = session_.result(step)) {
+      spec.title = "map after step " + std::to_string(step) + " (" + result->record.filter + ")";
+    } else {
+      spec.title = "map file";
+    }
     return spec;
   }
   auto merged = std::make_shared<Cloud>();
@@ -125,15 +124,22 @@ SceneSpec SideBySideView::mapScene(int step) const {
 void SideBySideView::showStep(int step, bool refit) {
   cloud_view_->showScene(cloudScene(step), refit);
   const SceneSpec map_scene = mapScene(step);
-  shown_cells_ = 0;
-  if (!map_scene.voxels.empty()) {
-    map_scene.voxels.front().grid->forEachCell([&](const VoxelKey& key, float log_odds) {
-      const VoxelGrid& grid = *map_scene.voxels.front().grid;
-      if (max_z_ && grid.centerOf(key).z() > *max_z_)
-        return;
-      if (range_.contains(probabilityOf(log_odds, grid.options().tau)))
-        ++shown_cells_;
-    });
+  const std::shared_ptr<const VoxelGrid> map =
+      map_scene.voxels.empty() ? nullptr : map_scene.voxels.front().grid;
+  const bool same_count =
+      map == counted_.map && range_.min == counted_.range.min && range_.max == counted_.range.max &&
+      range_.min_exclusive == counted_.range.min_exclusive && max_z_ == counted_.max_z;
+  if (!same_count) {
+    shown_cells_ = 0;
+    if (map) {
+      map->forEachCell([&](const VoxelKey& key, float log_odds) {
+        if (max_z_ && map->centerOf(key).z() > *max_z_)
+          return;
+        if (range_.contains(probabilityOf(log_odds, map->options().tau)))
+          ++shown_cells_;
+      });
+    }
+    counted_ = {map, range_, max_z_};
   }
   map_view_->showScene(map_scene, refit);
 }

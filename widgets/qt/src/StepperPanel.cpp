@@ -111,7 +111,7 @@ void StepperPanel::refresh() {
   slider_->setRange(0, std::max(0, n - 1));
   slider_->setValue(std::max(0, session_.currentStep()));
   slider_->setEnabled(n > 0);
-  label_->setText(n > 0 ? tr("step %1 / %2").arg(session_.currentStep() + 1).arg(n)
+  label_->setText(n > 0 ? tr("step %1 (0-%2)").arg(session_.currentStep()).arg(n - 1)
                         : tr("no steps"));
 }
 

@@ -17,6 +17,7 @@ void WorkbenchSession::setDataset(std::shared_ptr<const Dataset> dataset, const 
   runner_->cancel();
   runner_->waitForFinished();
   dataset_ = std::move(dataset);
+  map_file_.reset();
   path_ = path;
   const std::size_t n = dataset_ ? dataset_->stops.size() : 0;
   results_.clear();
@@ -29,7 +30,25 @@ void WorkbenchSession::setDataset(std::shared_ptr<const Dataset> dataset, const 
     runner_->start(dataset_, options_);
 }
 
+void WorkbenchSession::setMap(std::shared_ptr<const VoxelGrid> map, const QString& path) {
+  runner_->cancel();
+  runner_->waitForFinished();
+  dataset_.reset();
+  map_file_ = std::move(map);
+  path_ = path;
+  results_.clear();
+  raw_clouds_.clear();
+  odometry_clouds_.clear();
+  step_ = map_file_ ? 0 : -1;
+  emit datasetChanged();
+  emit stepChanged(step_);
+  if (map_file_)
+    emit stepCompleted(0);
+}
+
 int WorkbenchSession::stepCount() const {
+  if (map_file_)
+    return 1;
   return dataset_ ? static_cast<int>(dataset_->stops.size()) : 0;
 }
 
@@ -48,12 +67,14 @@ const StepResult* WorkbenchSession::result(int k) const {
 }
 
 std::shared_ptr<const VoxelGrid> WorkbenchSession::mapAfter(int k) const {
+  if (map_file_)
+    return k == 0 ? map_file_ : nullptr;
   const StepResult* r = result(k);
   return r ? r->map : nullptr;
 }
 
 std::shared_ptr<const Cloud> WorkbenchSession::stopCloudRaw(int k) const {
-  if (k < 0 || k >= stepCount())
+  if (!dataset_ || k < 0 || k >= stepCount())
     return nullptr;
   auto& cached = raw_clouds_[k];
   if (!cached)
@@ -62,7 +83,7 @@ std::shared_ptr<const Cloud> WorkbenchSession::stopCloudRaw(int k) const {
 }
 
 std::shared_ptr<const Cloud> WorkbenchSession::stopCloudWorld(int k) const {
-  if (k < 0 || k >= stepCount())
+  if (!dataset_ || k < 0 || k >= stepCount())
     return nullptr;
   if (const StepResult* r = result(k))
     return r->world_cloud;
@@ -76,7 +97,7 @@ std::shared_ptr<const Cloud> WorkbenchSession::stopCloudWorld(int k) const {
 Pose WorkbenchSession::stopPose(int k) const {
   if (const StepResult* r = result(k))
     return r->record.posterior.mean;
-  return dataset_->odometryPose(k);
+  return dataset_ ? dataset_->odometryPose(k) : Pose{};
 }
 
 void WorkbenchSession::rerunFrom(int k) {

@@ -76,7 +76,7 @@ CloudActor buildCloudActor(const CloudLayer& layer) {
   std::vector<std::size_t> hits;
   hits.reserve(cloud.size());
   for (std::size_t i = 0; i < cloud.size(); ++i) {
-    if (cloud.kinds[i] == BeamKind::Hit)
+    if (cloud.kinds[i] == BeamKind::Hit && (!layer.max_z || cloud.points[i].z() <= *layer.max_z))
       hits.push_back(i);
   }
 

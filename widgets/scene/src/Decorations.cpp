@@ -56,7 +56,7 @@ Rgb backgroundColor(Background background) {
 }
 
 vtkSmartPointer<vtkProp> buildScalarBar(const ScalarColoring& coloring, Background background,
-                                        int font_size) {
+                                        int font_size, int viewport_width) {
   vtkNew<vtkLookupTable> table;
   const int entries = coloring.categories > 1 ? coloring.categories : 256;
   table->SetNumberOfTableValues(entries);
@@ -81,7 +81,15 @@ vtkSmartPointer<vtkProp> buildScalarBar(const ScalarColoring& coloring, Backgrou
   // Room between the title and the top label, so that a title's descenders ("p") stay clear.
   bar->SetVerticalTitleSeparation(std::max(2, font_size / 3));
   bar->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-  bar->GetPositionCoordinate()->SetValue(0.88, 0.12);
+  // The title is centred over the bar: in a narrow viewport move the bar left until a title of
+  // this many characters (about 0.6 font sizes each) ends inside the viewport.
+  double x = 0.88;
+  if (viewport_width > 0) {
+    const double title = 0.6 * font_size * static_cast<double>(coloring.title.size()) /
+                         static_cast<double>(viewport_width);
+    x = std::max(0.6, std::min(x, 0.99 - 0.05 - 0.5 * title));
+  }
+  bar->GetPositionCoordinate()->SetValue(x, 0.12);
   bar->SetWidth(0.1);
   bar->SetHeight(0.76);
   styleText(bar->GetTitleTextProperty(), background, font_size);

@@ -10,6 +10,7 @@
 #include "pvgrid/scene/vtk/Camera.h"
 #include "pvgrid/scene/vtk/CloudActor.h"
 #include "pvgrid/scene/vtk/Decorations.h"
+#include "pvgrid/scene/vtk/LayerCache.h"
 #include "pvgrid/scene/vtk/MapActors.h"
 #include "pvgrid/scene/vtk/TrajectoryActor.h"
 
@@ -47,8 +48,12 @@ SceneBuilder::SceneBuilder(RenderOptions options) : options_(options) {}
 Aabb SceneBuilder::bounds(const SceneSpec& spec) {
   Aabb box;
   for (const CloudLayer& layer : spec.clouds) {
-    if (layer.cloud)
-      box.extend(layer.cloud->hitBounds());
+    if (!layer.cloud)
+      continue;
+    Aabb hits = layer.cloud->hitBounds();
+    if (!hits.isEmpty() && layer.max_z)
+      hits.max.z() = std::max(hits.min.z(), std::min(hits.max.z(), *layer.max_z));
+    box.extend(hits);
   }
   for (const VoxelLayer& layer : spec.voxels)
     box.extend(voxelBounds(layer));
@@ -98,7 +103,8 @@ Aabb SceneBuilder::bounds(const SceneSpec& spec) {
 }
 
 SceneSummary SceneBuilder::populate(vtkRenderer& renderer, const SceneSpec& spec,
-                                    int viewport_width, int viewport_height) const {
+                                    int viewport_width, int viewport_height,
+                                    LayerCache* cache) const {
   const Rgb bg = backgroundColor(options_.background);
   renderer.SetBackground(bg.r, bg.g, bg.b);
   // Text scales with the image: 14 px at 720 rows, never below 10 px.
@@ -120,7 +126,7 @@ SceneSummary SceneBuilder::populate(vtkRenderer& renderer, const SceneSpec& spec
   };
   for (const VoxelLayer& layer : spec.voxels) {
     VoxelMeshStats stats;
-    add(buildVoxelActors(layer, &stats));
+    add(cache ? cache->voxels(layer, &stats) : buildVoxelActors(layer, &stats));
     summary.voxel_cells += stats.cells;
     summary.voxel_faces += stats.faces;
   }
@@ -137,7 +143,7 @@ SceneSummary SceneBuilder::populate(vtkRenderer& renderer, const SceneSpec& spec
   for (const TrajectoryLayer& layer : spec.trajectories)
     add(buildTrajectoryActors(layer, extent));
   for (const CloudLayer& layer : spec.clouds) {
-    const CloudActor built = buildCloudActor(layer);
+    const CloudActor built = cache ? cache->cloud(layer) : buildCloudActor(layer);
     renderer.AddActor(built.actor);
     summary.points += built.point_count;
     if (!cloud_bar && built.point_count > 0)
@@ -148,7 +154,7 @@ SceneSummary SceneBuilder::populate(vtkRenderer& renderer, const SceneSpec& spec
   summary.bounds.extend(data_bounds);
   const bool have_bar = spec.show_scalar_bar && bar.has_value();
   if (have_bar)
-    renderer.AddViewProp(buildScalarBar(*bar, options_.background, font_size));
+    renderer.AddViewProp(buildScalarBar(*bar, options_.background, font_size, viewport_width));
   if (spec.show_axes) {
     for (const auto& prop : buildAxes(summary.bounds, options_.background, font_size)) {
       renderer.AddViewProp(prop);

@@ -2,7 +2,11 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
+#include <cmath>
 #include <cstdlib>
+#include <sstream>
+#include <vector>
 
 #include "pvgrid/Error.h"
 
@@ -13,6 +17,29 @@ std::string lowered(std::string text) {
   std::transform(text.begin(), text.end(), text.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return text;
+}
+
+/// Parses "A,B,C" into `count` finite numbers; the messages name `what`.
+std::vector<double> numberList(const std::string& text, std::size_t count,
+                               const std::string& what) {
+  std::vector<double> numbers;
+  std::stringstream stream(text);
+  std::string item;
+  while (std::getline(stream, item, ',')) {
+    errno = 0;
+    char* end = nullptr;
+    const double value = std::strtod(item.c_str(), &end);
+    if (item.empty() || end != item.c_str() + item.size() || errno == ERANGE ||
+        !std::isfinite(value)) {
+      throw InvalidArgument(what + ": expected a number, found '" + item + "'");
+    }
+    numbers.push_back(value);
+  }
+  if (numbers.size() != count) {
+    throw InvalidArgument(what + ": expected " + std::to_string(count) +
+                          " comma-separated numbers, found '" + text + "'");
+  }
+  return numbers;
 }
 
 }  // namespace
@@ -98,6 +125,21 @@ ProbabilityRange parseProbabilityRange(const std::string& text) {
   if (range.min > range.max)
     throw bad();
   return range;
+}
+
+SlicePlane parseSlicePlane(const std::string& text) {
+  const auto colon = text.find(':');
+  if (colon == std::string::npos)
+    throw InvalidArgument("--slice must be X,Y,Z:NX,NY,NZ (a point and a normal), got '" + text +
+                          "'");
+  const std::vector<double> p = numberList(text.substr(0, colon), 3, "--slice point");
+  const std::vector<double> n = numberList(text.substr(colon + 1), 3, "--slice normal");
+  SlicePlane plane;
+  plane.point = {p[0], p[1], p[2]};
+  plane.normal = {n[0], n[1], n[2]};
+  if (!(plane.normal.norm() > 0.0) || !plane.normal.allFinite())
+    throw InvalidArgument("--slice normal must not be zero");
+  return plane;
 }
 
 void parseImageSize(const std::string& text, int& width, int& height) {

@@ -4,6 +4,7 @@
 #include <vtkActor.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
+#include <vtkLODProp3D.h>
 #include <vtkLookupTable.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
@@ -12,6 +13,7 @@
 #include <vtkUnsignedCharArray.h>
 
 #include "pvgrid/Error.h"
+#include "pvgrid/map/Coarsen.h"
 #include "pvgrid/scene/vtk/MapActors.h"
 
 namespace pvgrid {
@@ -65,6 +67,38 @@ vtkSmartPointer<vtkActor> faceActor(vtkPolyData* mesh, double opacity) {
   return actor;
 }
 
+/// Cells 4x as large (2 levels), or 2x when that would pass the 1 m limit; 0 when neither fits.
+int coarseLevels(double resolution) {
+  if (resolution * 4.0 <= 1.0)
+    return 2;
+  return resolution * 2.0 <= 1.0 ? 1 : 0;
+}
+
+/// `full` (the actor of the selected cells) together with a coarse copy of the same selection
+/// in one vtkLODProp3D: level 0 the full mesh (selected), level 1 the coarse one.
+vtkSmartPointer<vtkProp> withCoarseDetail(const VoxelGrid& grid, const VoxelSelection& selection,
+                                          vtkLookupTable* table, const VoxelLayer& layer,
+                                          vtkProp* full) {
+  const int levels = coarseLevels(grid.resolution());
+  if (levels == 0)
+    return full;
+  const VoxelGrid coarse_grid = coarsenGrid(grid, levels);
+  vtkSmartPointer<vtkPolyData> coarse_mesh = buildVoxelFaceMesh(coarse_grid, selection);
+  addFaceColors(coarse_mesh, table, layer.flat_color);
+  vtkSmartPointer<vtkActor> coarse = faceActor(coarse_mesh, layer.opacity);
+  auto* full_actor = vtkActor::SafeDownCast(full);
+  auto lod = vtkSmartPointer<vtkLODProp3D>::New();
+  const int full_id = lod->AddLOD(full_actor->GetMapper(), full_actor->GetProperty(), 0.0);
+  const int coarse_id = lod->AddLOD(coarse->GetMapper(), coarse->GetProperty(), 0.0);
+  lod->SetLODLevel(full_id, 0.0);
+  lod->SetLODLevel(coarse_id, 1.0);
+  lod->AutomaticLODSelectionOff();
+  lod->SetSelectedLODID(full_id);
+  lod->AutomaticPickLODSelectionOff();
+  lod->SetSelectedPickLODID(full_id);
+  return lod;
+}
+
 }  // namespace
 
 LayerProps buildVoxelActors(const VoxelLayer& layer, VoxelMeshStats* stats) {
@@ -82,18 +116,20 @@ LayerProps buildVoxelActors(const VoxelLayer& layer, VoxelMeshStats* stats) {
 
   LayerProps out;
   out.items = built.cells;
-  if (layer.flat) {
-    addFaceColors(mesh, nullptr, layer.flat_color);
-  } else {
+  vtkSmartPointer<vtkLookupTable> table;
+  if (!layer.flat) {
     ScalarColoring coloring;
     coloring.color_map = layer.color_map;
     coloring.min = layer.range.min;
     coloring.max = layer.range.max > layer.range.min ? layer.range.max : layer.range.min + 1e-3;
     coloring.title = "p";
-    addFaceColors(mesh, buildLookupTable(coloring), {});
+    table = buildLookupTable(coloring);
     out.coloring = coloring;
   }
+  addFaceColors(mesh, table, layer.flat_color);
   out.props.push_back(faceActor(mesh, layer.opacity));
+  if (layer.level_of_detail && built.quads >= layer.lod_min_quads)
+    out.props.back() = withCoarseDetail(grid, selection, table, layer, out.props.back());
   if (built.faces > 0)
     out.bounds = aabbFromBounds(mesh->GetBounds());
 

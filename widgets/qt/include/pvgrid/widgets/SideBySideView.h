@@ -61,6 +61,12 @@ class SideBySideView : public QWidget {
   bool show_unknown_ = false;
   std::optional<double> max_z_;
   std::size_t shown_cells_ = 0;
+  /// What shown_cells_ was counted for (counting a 1M-cell map takes a while).
+  struct CountKey {
+    std::shared_ptr<const VoxelGrid> map;
+    ProbabilityRange range;
+    std::optional<double> max_z;
+  } counted_;
 };
 
 }  // namespace pvgrid::widgets

@@ -26,11 +26,16 @@ class WorkbenchSession : public QObject {
   /// Replaces the open dataset (the previous one is dropped), goes to step 0 and starts
   /// registering it with registrationOptions().
   void setDataset(std::shared_ptr<const Dataset> dataset, const QString& path);
+  /// Opens a map file's grid alone (no sweeps): one step whose map is `map`, no registration.
+  /// The previous dataset or map is dropped.
+  void setMap(std::shared_ptr<const VoxelGrid> map, const QString& path);
+  /// True when the session has sweeps (a dataset), false for a map file alone or nothing.
+  bool hasSweeps() const { return dataset_ != nullptr; }
   /// The open dataset, or nullptr.
   const Dataset* dataset() const { return dataset_.get(); }
   /// The path it was opened from.
   const QString& path() const { return path_; }
-  /// Number of steps (stops); 0 when nothing is open.
+  /// Number of steps (stops); 1 for a map file alone; 0 when nothing is open.
   int stepCount() const;
   /// Steps registered so far (0..completedSteps()-1 have results).
   int completedSteps() const { return static_cast<int>(results_.size()); }
@@ -43,9 +48,13 @@ class WorkbenchSession : public QObject {
   const StepResult* result(int k) const;
   /// The map as it stood after step k, or nullptr while step k is not registered yet.
   std::shared_ptr<const VoxelGrid> mapAfter(int k) const;
-  /// Stop k's beams in the world frame: at its posterior once registered, else at odometry.
+  /// The map the user is looking at: the map after the current step (nullptr while that step is
+  /// not registered yet), or the map file's grid.
+  std::shared_ptr<const VoxelGrid> currentMap() const { return mapAfter(step_); }
+  /// Stop k's beams in the world frame: at its posterior once registered, else at odometry;
+  /// nullptr without sweeps.
   std::shared_ptr<const Cloud> stopCloudWorld(int k) const;
-  /// Stop k's raw beams in its own robot frame (cached).
+  /// Stop k's raw beams in its own robot frame (cached); nullptr without sweeps.
   std::shared_ptr<const Cloud> stopCloudRaw(int k) const;
   /// The pose of stop k in the world frame: its posterior once registered, else odometry.
   Pose stopPose(int k) const;
@@ -75,6 +84,7 @@ class WorkbenchSession : public QObject {
   void onStepFinished(const StepResult& result);
 
   std::shared_ptr<const Dataset> dataset_;
+  std::shared_ptr<const VoxelGrid> map_file_;
   QString path_;
   int step_ = -1;
   RegistrationOptions options_;

@@ -57,6 +57,13 @@ struct VoxelLayer {
   bool flat = false;
   /// The flat colour.
   Rgb flat_color{0.72, 0.72, 0.72};
+  /// Also build a coarser copy of the selected cells (coarsenGrid, cells 4x as large) that an
+  /// interactive view shows while its camera moves (selectCoarseDetail in vtk/LevelOfDetail.h),
+  /// when the full mesh has at least `lod_min_quads` quads. Still pictures always show the full
+  /// detail; headless renders leave this off to skip the extra mesh.
+  bool level_of_detail = false;
+  /// Quads from which the coarse copy is built.
+  std::size_t lod_min_quads = 150000;
 };
 
 /// Gradient arrows (analysis::sampleArrows) as glyphs: length and colour by magnitude.
@@ -105,6 +112,10 @@ struct SliceLayer {
   /// The grey of unknown pixels when not transparent.
   Rgb unknown_color{0.80, 0.80, 0.80};
 };
+
+/// Parses a slice plane "X,Y,Z:NX,NY,NZ" (a point, metres, and a non-zero normal), the form of
+/// `--slice` in `pvgrid render` and `pvgrid-workbench`; throws InvalidArgument.
+SlicePlane parseSlicePlane(const std::string& text);
 
 /// How an iso-surface is coloured.
 enum class IsoColoring {

@@ -46,7 +46,7 @@ enum class Background { White, Dark };
 /// Parses "white" or "dark"; throws InvalidArgument naming the valid ones.
 Background parseBackground(const std::string& name);
 
-/// A point cloud layer: the Hit points of `cloud` (NoReturn beams are not drawn).
+/// A point cloud layer: the Hit points of `cloud` (NoReturn beams are not drawn), up to max_z.
 struct CloudLayer {
   /// The points in the world frame; shared, never copied by the builders.
   std::shared_ptr<const Cloud> cloud;
@@ -58,6 +58,8 @@ struct CloudLayer {
   double point_size = 2.0;
   /// Name of the layer, used as scalar bar title prefix ("cloud").
   std::string name = "cloud";
+  /// Points with z above this are not drawn (metres; e.g. a room's ceiling); none = all.
+  std::optional<double> max_z;
 };
 
 /// A camera direction of its own (instead of a preset), e.g. looking at a slice along its normal.

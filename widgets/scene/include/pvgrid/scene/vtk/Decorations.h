@@ -20,8 +20,9 @@ Rgb foregroundColor(Background background);
 Rgb backgroundColor(Background background);
 
 /// A vertical scalar bar at the right edge of the viewport for `coloring`; `font_size` in pixels.
+/// Given the viewport width (pixels), the bar moves left as far as its title needs.
 vtkSmartPointer<vtkProp> buildScalarBar(const ScalarColoring& coloring, Background background,
-                                        int font_size);
+                                        int font_size, int viewport_width = 0);
 
 /// A round axis length for data of largest extent `extent`: 1, 2 or 5 times a power of ten,
 /// about a fifth of the extent.

@@ -11,6 +11,8 @@ class vtkRenderer;
 
 namespace pvgrid {
 
+class LayerCache;
+
 /// What populate() put into the renderer (for tests and status lines).
 struct SceneSummary {
   /// Points drawn over all cloud layers.
@@ -31,9 +33,11 @@ class SceneBuilder {
 
   /// Sets the background of `renderer`, adds every layer and decoration of `spec` and fits the
   /// camera for a viewport of `viewport_width` x `viewport_height` pixels. Does not clear props
-  /// already in the renderer. Throws InvalidArgument for layers that cannot be drawn.
+  /// already in the renderer. With a `cache` (one per renderer), cloud and voxel layers drawn
+  /// before with the same data and options reuse their actors. Throws InvalidArgument for
+  /// layers that cannot be drawn.
   SceneSummary populate(vtkRenderer& renderer, const SceneSpec& spec, int viewport_width,
-                        int viewport_height) const;
+                        int viewport_height, LayerCache* cache = nullptr) const;
 
   /// World bounds of the drawable content of `spec` from the layers' data (Hit points, metric
   /// bounds of the grids below their height limits, slice quads, volumes, arrow, line, path and

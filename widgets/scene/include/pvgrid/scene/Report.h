@@ -1,8 +1,9 @@
 #pragma once
 /// \file Report.h
-/// The evaluation report of `pvgrid eval`: an HTML page and its Markdown twin with PNG plots
-/// (pose error, accuracy, runtime per step and its parts, compression), the final figures next
-/// to the thesis's, and the options used.
+/// The evaluation report of `pvgrid eval` and of the workbench's File > Export: an HTML page and
+/// its Markdown twin with PNG plots (pose error, accuracy, runtime per step and its parts,
+/// compression) rendered without any GUI toolkit, the final figures next to the thesis's, and
+/// the options used.
 
 #include <string>
 #include <vector>
@@ -10,7 +11,7 @@
 #include "pvgrid/registration/RegistrationOptions.h"
 #include "pvgrid/registration/StepRecord.h"
 
-namespace pvgrid::cli::report {
+namespace pvgrid::report {
 
 /// The records of one filter's run.
 struct FilterRun {
@@ -52,9 +53,10 @@ struct FinalFigures {
 /// The final figures of `run`.
 FinalFigures finalFigures(const FilterRun& run);
 
-/// Writes DIR/index.html, DIR/report.md and the PNGs (pose_error.png, accuracy.png,
+/// Writes DIR/index.html, DIR/report.md (final figures, plots, a table of every step of every
+/// run, options) and the PNGs (pose_error.png, accuracy.png,
 /// runtime.png, runtime_parts.png, compression.png) and returns the names of the files written.
 /// Creates DIR; throws FileError.
 std::vector<std::string> writeReport(const ReportInput& input, const std::string& dir);
 
-}  // namespace pvgrid::cli::report
+}  // namespace pvgrid::report

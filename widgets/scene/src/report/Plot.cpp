@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <limits>
 
-namespace pvgrid::cli::report {
+namespace pvgrid::report {
 namespace {
 
 constexpr Rgb kBlack{0, 0, 0};
@@ -143,4 +143,4 @@ RgbImage renderPlot(const PlotSpec& spec, int width, int height) {
   return image;
 }
 
-}  // namespace pvgrid::cli::report
+}  // namespace pvgrid::report

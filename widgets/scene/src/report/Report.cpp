@@ -1,4 +1,4 @@
-#include "Report.h"
+#include "pvgrid/scene/Report.h"
 
 #include <cmath>
 #include <cstdio>
@@ -12,7 +12,7 @@
 #include "pvgrid/Units.h"
 #include "pvgrid/scene/Image.h"
 
-namespace pvgrid::cli::report {
+namespace pvgrid::report {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -105,6 +105,38 @@ std::string optionsText(const RegistrationOptions& o) {
       << o.occupancy.spread_sigmas << " sigma, tau " << o.occupancy.tau
       << "), sigma_pose from the posterior: " << (o.pose_sigma_of_map ? "yes" : "no");
   return out.str();
+}
+
+/// The table of every step of every run: stop, its name, points, occupied cells, step time and
+/// the pose error against truth (or the reference).
+void writeStepTables(const ReportInput& input, std::ostringstream& md, std::ostringstream& html) {
+  md << "## Steps\n\n| filter | stop | name | points | occupied cells | step (ms) | pose error "
+        "(mm) |\n|---|---|---|---|---|---|---|\n";
+  html << "<h2>Steps</h2>\n<table>\n<tr><th>filter</th><th>stop</th><th>name</th><th>points</th>"
+          "<th>occupied cells</th><th>step (ms)</th><th>pose error (mm)</th></tr>\n";
+  for (const FilterRun& run : input.runs) {
+    const std::vector<double> errors = poseErrors(run, false);
+    for (std::size_t i = 0; i < run.records.size(); ++i) {
+      const StepRecord& r = run.records[i];
+      const std::string cells[] = {run.filter,
+                                   std::to_string(r.stop),
+                                   r.stop_name.empty() ? "-" : r.stop_name,
+                                   std::to_string(r.points),
+                                   std::to_string(r.cells.occupied),
+                                   fixed(r.timings.step_ms, 1),
+                                   fixed(errors[i], 1)};
+      md << "|";
+      html << "<tr>";
+      for (const std::string& c : cells) {
+        md << " " << c << " |";
+        html << "<td>" << c << "</td>";
+      }
+      md << "\n";
+      html << "</tr>\n";
+    }
+  }
+  md << "\n";
+  html << "</table>\n";
 }
 
 }  // namespace
@@ -283,6 +315,7 @@ std::vector<std::string> writeReport(const ReportInput& input, const std::string
     md << "### " << p[1] << "\n\n![" << p[1] << "](" << p[0] << ")\n\n";
     html << "<h3>" << p[1] << "</h3>\n<p><img src=\"" << p[0] << "\" alt=\"" << p[1] << "\"></p>\n";
   }
+  writeStepTables(input, md, html);
   md << "## Options\n\n";
   html << "<h2>Options</h2>\n<ul>\n";
   for (const FilterRun& run : input.runs) {
@@ -297,4 +330,4 @@ std::vector<std::string> writeReport(const ReportInput& input, const std::string
   return written;
 }
 
-}  // namespace pvgrid::cli::report
+}  // namespace pvgrid::report

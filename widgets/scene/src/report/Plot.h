@@ -9,7 +9,7 @@
 #include "BitmapFont.h"
 #include "pvgrid/scene/Image.h"
 
-namespace pvgrid::cli::report {
+namespace pvgrid::report {
 
 /// One line of a plot (points with a non-finite y are left out).
 struct Series {
@@ -45,4 +45,4 @@ Rgb paletteColor(int i);
 /// Renders `spec` into a width x height image (white background).
 RgbImage renderPlot(const PlotSpec& spec, int width = 720, int height = 420);
 
-}  // namespace pvgrid::cli::report
+}  // namespace pvgrid::report

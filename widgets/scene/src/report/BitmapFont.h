@@ -8,7 +8,7 @@
 
 #include "pvgrid/scene/Image.h"
 
-namespace pvgrid::cli::report {
+namespace pvgrid::report {
 
 /// An RGB colour.
 struct Rgb {
@@ -36,4 +36,4 @@ void drawText(RgbImage& image, int x, int y, const std::string& text, Rgb color,
 /// Width in pixels of `text` at `scale`.
 int textWidth(const std::string& text, int scale = 1);
 
-}  // namespace pvgrid::cli::report
+}  // namespace pvgrid::report

@@ -2,7 +2,7 @@
 
 #include <cctype>
 
-namespace pvgrid::cli::report {
+namespace pvgrid::report {
 namespace {
 
 /// Seven rows of five bits (bit 4 = leftmost column).
@@ -118,4 +118,4 @@ int textWidth(const std::string& text, int scale) {
   return static_cast<int>(text.size()) * kGlyphAdvance * scale;
 }
 
-}  // namespace pvgrid::cli::report
+}  // namespace pvgrid::report
