@@ -25,6 +25,7 @@
 
 #include "SyntheticMaps.h"
 #include "pvgrid/map/VoxelGrid.h"
+#include "pvgrid/scene/SceneSpec.h"
 #include "pvgrid/widgets/OpenAction.h"
 #include "pvgrid/widgets/SceneView.h"
 #include "pvgrid/widgets/SideBySideView.h"
@@ -105,6 +106,7 @@ int main(int argc, char** argv) {
   QApplication::processEvents();
   const double registration_s = msOf(registering) * 1e-3;
   std::vector<double> step_times;
+  std::vector<double> paint_times;
   const int n = session.stepCount();
   for (int round = 0; round < 3; ++round) {
     for (int k = 0; k < 2 * n; ++k) {
@@ -114,11 +116,33 @@ int main(int argc, char** argv) {
       QElapsedTimer timer;
       timer.start();
       session.setCurrentStep(step);  // both views rebuild and render, finished (SceneView)
-      QApplication::processEvents();
+      const double shown = msOf(timer);
+      QApplication::processEvents();  // Qt paints the widgets
       step_times.push_back(msOf(timer));
+      paint_times.push_back(msOf(timer) - shown);
     }
   }
   const std::size_t map_cells = session.mapAfter(n - 1)->counts().occupied;
+  // Where a step's time goes once its layers are cached: the scenes' specs, showing them
+  // (cache hits), and rendering alone; median over the steps.
+  std::vector<double> spec_ms, show_cloud_ms, show_map_ms, render_ms;
+  for (int k = 0; k < n; ++k) {
+    QElapsedTimer timer;
+    timer.start();
+    const SceneSpec cloud_scene = views.cloudScene(k);
+    const SceneSpec map_scene = views.mapScene(k);
+    spec_ms.push_back(msOf(timer));
+    timer.restart();
+    views.cloudView().showScene(cloud_scene);
+    show_cloud_ms.push_back(msOf(timer));
+    timer.restart();
+    views.mapView().showScene(map_scene);
+    show_map_ms.push_back(msOf(timer));
+    timer.restart();
+    views.cloudView().render();
+    views.mapView().render();
+    render_ms.push_back(msOf(timer));
+  }
 
   // Orbiting a big map, full detail and level of detail.
   auto map = std::make_shared<const VoxelGrid>(
@@ -139,13 +163,16 @@ int main(int argc, char** argv) {
       "{\"bench\":\"workbench\",\"renderer\":\"%s\",\"multisamples\":%d,"
       "\"size\":\"%dx%d\",\"sample_resolution\":%.3f,"
       "\"registration_s\":%.1f,\"sample_occupied_cells\":%zu,"
-      "\"step_to_frame_ms\":{\"median\":%.1f,\"max\":%.1f,\"steps\":%zu},"
+      "\"step_to_frame_ms\":{\"median\":%.1f,\"max\":%.1f,\"paint\":%.1f,\"steps\":%zu},"
+      "\"cached_step_ms\":{\"specs\":%.1f,\"show_cloud\":%.1f,\"show_map\":%.1f,"
+      "\"render_both\":%.1f},"
       "\"orbit\":{\"cells\":%zu,\"open_ms\":%.0f,\"full_ms\":%.1f,\"lod_ms\":%.1f,"
       "\"lod_active\":%s,\"speedup\":%.2f}}\n",
       graphics.renderer.toLatin1().constData(), graphics.samples, width, height, resolution,
       registration_s, map_cells, median(step_times),
       step_times.empty() ? 0.0 : *std::max_element(step_times.begin(), step_times.end()),
-      step_times.size(), map->counts().occupied, open_map_ms, median(full), median(lod),
-      coarse ? "true" : "false", median(lod) > 0 ? median(full) / median(lod) : 0.0);
+      median(paint_times), step_times.size(), median(spec_ms), median(show_cloud_ms),
+      median(show_map_ms), median(render_ms), map->counts().occupied, open_map_ms, median(full),
+      median(lod), coarse ? "true" : "false", median(lod) > 0 ? median(full) / median(lod) : 0.0);
   return 0;
 }
