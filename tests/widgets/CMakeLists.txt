@@ -7,6 +7,9 @@ set_property(TEST test_widgets_scene APPEND PROPERTY ENVIRONMENT "DISPLAY=")
 pvgrid_add_qtest(NAME test_widgets_scene_voxels SOURCES scene/TestVoxelScene.cpp
                  LIBS pvgrid::offscreen pvgrid::scene LABELS render)
 set_property(TEST test_widgets_scene_voxels APPEND PROPERTY ENVIRONMENT "DISPLAY=")
+# The layer cache of the views (LayerCache.h): building only, nothing is rendered.
+pvgrid_add_qtest(NAME test_widgets_scene_cache SOURCES scene/TestLayerCache.cpp
+                 LIBS pvgrid::scene)
 # The exporters of pvgrid_scene (Export.h), every file read back through VTK's readers.
 pvgrid_add_qtest(NAME test_widgets_scene_export SOURCES scene/TestExport.cpp
                  LIBS pvgrid::scene VTK::IOPLY VTK::IOGeometry VTK::IOXML VTK::CommonDataModel

@@ -30,7 +30,7 @@ struct SceneView::Private {
   vtkSmartPointer<vtkCamera> own_camera;
   Aabb bounds;
   /// Built cloud and voxel layers of recent scenes (stepping back and forth reuses them).
-  LayerCache cache{24};
+  LayerCache cache{16};
   /// The props each overlay added to the renderer.
   std::map<std::string, std::vector<vtkSmartPointer<vtkProp>>> overlay_props;
 };

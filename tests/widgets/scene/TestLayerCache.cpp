@@ -1,0 +1,108 @@
+#include <QtTest>
+
+#include <memory>
+
+#include <vtkActor.h>
+#include <vtkProp.h>
+
+#include "pvgrid/map/VoxelGrid.h"
+#include "pvgrid/scene/vtk/LayerCache.h"
+
+using namespace pvgrid;
+
+namespace {
+
+/// A grid of `n` occupied cells in a row.
+std::shared_ptr<const VoxelGrid> rowOfCells(int n) {
+  auto grid = std::make_shared<VoxelGrid>();
+  for (int i = 0; i < n; ++i)
+    grid->setLogOdds({i, 0, 0}, 2.0f);
+  return grid;
+}
+
+std::shared_ptr<const Cloud> cloudOf(int n) {
+  auto cloud = std::make_shared<Cloud>();
+  for (int i = 0; i < n; ++i)
+    cloud->add(Eigen::Vector3f(0.1f * i, 0.0f, 0.2f * i), Eigen::Vector3f::Zero(), BeamKind::Hit);
+  return cloud;
+}
+
+}  // namespace
+
+/// LayerCache: built layers reused for the same data and options, rebuilt otherwise.
+class TestLayerCache : public QObject {
+  Q_OBJECT
+ private slots:
+  void sameVoxelLayerIsBuiltOnce() {
+    LayerCache cache;
+    VoxelLayer layer;
+    layer.grid = rowOfCells(5);
+    VoxelMeshStats first;
+    VoxelMeshStats second;
+    const LayerProps a = cache.voxels(layer, &first);
+    const LayerProps b = cache.voxels(layer, &second);
+    QCOMPARE(cache.misses(), std::size_t(1));
+    QCOMPARE(cache.hits(), std::size_t(1));
+    QCOMPARE(a.props.front().Get(), b.props.front().Get());
+    QCOMPARE(first.cells, std::size_t(5));
+    QCOMPARE(second.cells, first.cells);
+    QCOMPARE(second.faces, first.faces);
+  }
+
+  void anyChangedOptionOrOtherDataRebuilds() {
+    LayerCache cache;
+    VoxelLayer layer;
+    layer.grid = rowOfCells(5);
+    cache.voxels(layer);
+    VoxelLayer threshold = layer;
+    threshold.range = {0.8, 1.0, false};
+    cache.voxels(threshold);
+    VoxelLayer lower = layer;
+    lower.max_z = 0.0;
+    cache.voxels(lower);
+    VoxelLayer other = layer;
+    other.grid = rowOfCells(5);  // equal cells, another grid object
+    cache.voxels(other);
+    QCOMPARE(cache.misses(), std::size_t(4));
+    QCOMPARE(cache.hits(), std::size_t(0));
+    QCOMPARE(cache.size(), std::size_t(4));
+  }
+
+  void cloudsAreCachedByCloudAndColouring() {
+    LayerCache cache;
+    CloudLayer layer;
+    layer.cloud = cloudOf(10);
+    const CloudActor a = cache.cloud(layer);
+    const CloudActor b = cache.cloud(layer);
+    QCOMPARE(a.actor.Get(), b.actor.Get());
+    QCOMPARE(a.point_count, std::size_t(10));
+    CloudLayer clipped = layer;
+    clipped.max_z = 0.5;  // points above 0.5 m are not drawn
+    QCOMPARE(cache.cloud(clipped).point_count, std::size_t(3));
+    QCOMPARE(cache.misses(), std::size_t(2));
+    QCOMPARE(cache.hits(), std::size_t(1));
+  }
+
+  void leastRecentlyUsedIsEvictedFirst() {
+    LayerCache cache(2);
+    VoxelLayer a;
+    a.grid = rowOfCells(1);
+    VoxelLayer b;
+    b.grid = rowOfCells(2);
+    VoxelLayer c;
+    c.grid = rowOfCells(3);
+    cache.voxels(a);
+    cache.voxels(b);
+    cache.voxels(a);  // a is now the most recent
+    cache.voxels(c);  // evicts b
+    QCOMPARE(cache.size(), std::size_t(2));
+    const std::size_t misses = cache.misses();
+    cache.voxels(a);
+    QCOMPARE(cache.misses(), misses);
+    cache.voxels(b);
+    QCOMPARE(cache.misses(), misses + 1);
+  }
+};
+
+QTEST_APPLESS_MAIN(TestLayerCache)
+#include "TestLayerCache.moc"
