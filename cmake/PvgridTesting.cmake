@@ -14,6 +14,11 @@ function(pvgrid_add_qtest)
   else()
     list(APPEND _env "QT_QPA_PLATFORM=offscreen" "DISPLAY=")
   endif()
+  # Sanitizer builds run the registration several times slower.
+  set(_timeout 600)
+  if(PVGRID_SANITIZE)
+    set(_timeout 3600)
+  endif()
   set_tests_properties(${ARG_NAME} PROPERTIES ENVIRONMENT "${_env}" LABELS "${ARG_LABELS}"
-                                              TIMEOUT 600)
+                                              TIMEOUT ${_timeout})
 endfunction()
