@@ -160,7 +160,12 @@ class TestPosesPlots : public QObject {
     // The axes follow the data: every step and the tallest stacked bar fit.
     QCOMPARE(plots_->axisRange(Chart::Runtime, Qt::Horizontal), QPointF(-0.5, kStops - 0.5));
     const QPointF runtime_y = plots_->axisRange(Chart::Runtime, Qt::Vertical);
-    QVERIFY(runtime_y.y() >= runtime_max && runtime_y.y() < 2.0 * runtime_max);
+    // The top is rounded to nice numbers over 4 tick intervals (QValueAxis::applyNiceNumbers):
+    // 1.1 x 1,903 ms gave 4,000 ms, so it may reach about 4.4 times the tallest bar.
+    QVERIFY2(runtime_y.y() >= runtime_max && runtime_y.y() < 5.0 * runtime_max,
+             qPrintable(QString("axis top %1 ms for a tallest bar of %2 ms")
+                            .arg(runtime_y.y())
+                            .arg(runtime_max)));
     QCOMPARE(plots_->seriesNames(Chart::PoseError), QStringList({"rbf [mm]", "rbf [deg]"}));
     for (const Chart chart : {Chart::Runtime, Chart::PoseError, Chart::Accuracy})
       QCOMPARE(plots_->markerStep(chart), double(session_->currentStep()));
