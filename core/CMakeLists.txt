@@ -30,6 +30,8 @@ add_library(pvgrid_core
   src/registration/ScanMatcher.cpp
   src/registration/ScanMatcherAlign.cpp
   src/registration/ScanMatcherCloud.cpp
+  src/registration/ScanMatcherSolve.cpp
+  src/registration/PointKdTree.cpp
   src/registration/ScanMatcherCovariance.cpp
   src/registration/MapHistory.cpp
   src/registration/RegistrationOptions.cpp

@@ -3,6 +3,7 @@
 #include "pvgrid/registration/ScanMatcher.h"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "ScanMatcherDetail.h"
@@ -27,6 +28,8 @@ void validate(const ScanMatcherOptions& o) {
     throw InvalidArgument("scan matcher: leaf size must be >= 0");
   if (o.normal_neighbours < 5)
     throw InvalidArgument("scan matcher: normal neighbours must be >= 5");
+  if (o.threads < 0)
+    throw InvalidArgument("scan matcher: threads must be >= 0 (0 = all cores)");
 }
 
 std::string number(double v) {
@@ -61,33 +64,43 @@ MatchMethod parseMatchMethod(const std::string& name) {
 MatchResult matchClouds(const Cloud& source, const Cloud& target, const Pose& initial_guess,
                         const ScanMatcherOptions& options) {
   validate(options);
-  const detail::PclCloud::Ptr src = detail::downsampledHits(source, options.voxel_leaf_size);
-  const detail::PclCloud::Ptr tgt = detail::downsampledHits(target, options.voxel_leaf_size);
-  if (src->size() < kMinPoints || tgt->size() < kMinPoints) {
+  detail::PreparedCloud src(detail::downsampledHits(source, options.voxel_leaf_size),
+                            options.normal_neighbours);
+  detail::PreparedCloud tgt(detail::downsampledHits(target, options.voxel_leaf_size),
+                            options.normal_neighbours);
+  return detail::matchPrepared(src, tgt, initial_guess, options);
+}
+
+namespace detail {
+
+MatchResult matchPrepared(PreparedCloud& src, PreparedCloud& tgt, const Pose& initial_guess,
+                          const ScanMatcherOptions& options, bool evaluate) {
+  validate(options);
+  if (src.size() < kMinPoints || tgt.size() < kMinPoints) {
     throw InvalidArgument("scan matcher: source and target need at least " +
                           std::to_string(kMinPoints) + " points after downsampling (have " +
-                          std::to_string(src->size()) + " and " + std::to_string(tgt->size()) +
-                          ")");
+                          std::to_string(src.size()) + " and " + std::to_string(tgt.size()) + ")");
   }
-  detail::PclTree target_tree;
-  target_tree.setInputCloud(tgt);
-  std::vector<Eigen::Vector3f> target_normals;
-  std::vector<Eigen::Vector3f> source_normals;
-  if (options.method != MatchMethod::PointToPoint) {
-    target_normals = detail::estimateNormals(*tgt, target_tree, options.normal_neighbours);
+  const int threads = matchThreads(options, tgt.size());
+  Alignment alignment;
+  if (options.solver == MatchSolver::Pcl) {
+    // PCL's registrations need every normal up front (point-to-plane drops the invalid ones).
+    std::vector<Eigen::Vector3f> source_normals;
+    if (options.method != MatchMethod::PointToPoint)
+      tgt.ensureAllPlanes(threads);
+    if (options.method == MatchMethod::PointToPlane) {
+      src.ensureAllPlanes(threads);
+      source_normals = src.normals();
+    }
+    alignment =
+        align(src.pcl(), tgt.pcl(), source_normals, tgt.normals(), initial_guess.matrix(), options);
+  } else {
+    alignment = solveAlignment(src, tgt, initial_guess.matrix(), options);
   }
-  if (options.method == MatchMethod::PointToPlane) {
-    detail::PclTree source_tree;
-    source_tree.setInputCloud(src);
-    source_normals = detail::estimateNormals(*src, source_tree, options.normal_neighbours);
-  }
-
-  const detail::Alignment alignment =
-      detail::align(src, tgt, source_normals, target_normals, initial_guess.matrix(), options);
 
   MatchResult result;
-  result.source_points = src->size();
-  result.target_points = tgt->size();
+  result.source_points = src.size();
+  result.target_points = tgt.size();
   result.iterations = alignment.iterations;
   result.converged = alignment.converged;
   for (const Eigen::Matrix4d& m : alignment.iteration_transforms) {
@@ -101,8 +114,27 @@ MatchResult matchClouds(const Cloud& source, const Cloud& target, const Pose& in
     return result;
   }
   result.transform = Pose::fromIsometry(Eigen::Isometry3d(alignment.transform));
-  const detail::MatchQuality quality = detail::evaluateMatch(
-      *src, *tgt, target_tree, target_normals, result.transform.matrix(), options);
+  if (!evaluate) {
+    result.reason = "not evaluated (a coarse stage)";
+    return result;
+  }
+  if (options.method != MatchMethod::PointToPoint) {
+    // The evaluation reads the normals of the nearest target points at the solution: compute
+    // those (the same searches as the evaluation's, so the same points).
+    const Eigen::Matrix4d m = result.transform.matrix();
+    std::vector<int> nearest(src.size(), -1);
+    float d = 0.0f;
+    for (std::size_t i = 0; i < src.size(); ++i) {
+      // The evaluation searches in float from the double product: so does this.
+      const Eigen::Vector3f q =
+          (m.topLeftCorner<3, 3>() * src.points()[i].cast<double>() + m.topRightCorner<3, 1>())
+              .cast<float>();
+      nearest[i] = tgt.tree().tree().nearest(q, std::numeric_limits<float>::infinity(), d);
+    }
+    tgt.ensurePlanes(nearest, threads);
+  }
+  const MatchQuality quality = evaluateMatch(*src.pcl(), *tgt.pcl(), tgt.tree(), tgt.normals(),
+                                             result.transform.matrix(), options);
   result.fitness = quality.fitness;
   result.inlier_share = quality.inlier_share;
   result.covariance = quality.covariance;
@@ -120,5 +152,7 @@ MatchResult matchClouds(const Cloud& source, const Cloud& target, const Pose& in
   result.accepted = result.reason.empty();
   return result;
 }
+
+}  // namespace detail
 
 }  // namespace pvgrid

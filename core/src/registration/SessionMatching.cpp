@@ -1,21 +1,31 @@
 #include "SessionMatching.h"
 
+#include <algorithm>
+
+#include "ScanMatcherDetail.h"
 #include "SessionTarget.h"
 
 namespace pvgrid::detail {
 namespace {
 
+/// A coarse stage only seeds the next one: it stops once an iteration moves the transform by
+/// less than this share of its leaf (and turns it by less than this share of the leaf over a
+/// metre), instead of the matcher's epsilons: 2 mm at 0.20 m, 1 mm at 0.10 m.
+constexpr double kCoarseStageEpsilonShare = 0.01;
+
 /// One centroid per voxel of `leaf`, thinned by an even stride to at most `max_points` (0: all).
-Cloud downsampled(const Cloud& cloud, double leaf, std::size_t max_points) {
-  const std::vector<Eigen::Vector3f> centroids = voxelCentroids(cloud.points, leaf);
+std::vector<Eigen::Vector3f> downsampled(const std::vector<Eigen::Vector3f>& points, double leaf,
+                                         std::size_t max_points) {
+  std::vector<Eigen::Vector3f> centroids = voxelCentroids(points, leaf);
   const std::size_t stride = max_points > 0 && centroids.size() > max_points
                                  ? (centroids.size() + max_points - 1) / max_points
                                  : 1;
-  Cloud out;
+  if (stride == 1)
+    return centroids;
+  std::vector<Eigen::Vector3f> out;
   out.reserve(centroids.size() / stride + 1);
-  const Eigen::Vector3f zero = Eigen::Vector3f::Zero();
   for (std::size_t i = 0; i < centroids.size(); i += stride)
-    out.add(centroids[i], zero, BeamKind::Hit);
+    out.push_back(centroids[i]);
   return out;
 }
 
@@ -26,18 +36,39 @@ ScheduledMatch matchWithSchedule(const Cloud& source, const Cloud& target, const
   ScheduledMatch out;
   out.summary.attempted = true;
   Pose seed = guess;
-  for (const MatchStage& stage : options.schedule) {
+  // The stages' targets, finest first, each from the previous one (centroids of centroids):
+  // one pass over the whole target instead of one per stage.
+  std::vector<double> leaves;
+  for (const MatchStage& stage : options.schedule)
+    leaves.push_back(stage.voxel_leaf_size);
+  std::sort(leaves.begin(), leaves.end());
+  leaves.erase(std::unique(leaves.begin(), leaves.end()), leaves.end());
+  std::vector<std::vector<Eigen::Vector3f>> targets;
+  for (std::size_t i = 0; i < leaves.size(); ++i)
+    targets.push_back(voxelCentroids(i == 0 ? target.points : targets[i - 1], leaves[i]));
+  const auto stageTarget = [&](double leaf) -> const std::vector<Eigen::Vector3f>& {
+    return targets[static_cast<std::size_t>(std::lower_bound(leaves.begin(), leaves.end(), leaf) -
+                                            leaves.begin())];
+  };
+  for (std::size_t s = 0; s < options.schedule.size(); ++s) {
+    const MatchStage& stage = options.schedule[s];
     throwIfCancelled(progress);
     ScanMatcherOptions o = options.matcher;
     o.voxel_leaf_size = stage.voxel_leaf_size;
     o.max_correspondence_distance = stage.max_correspondence_distance;
     o.max_iterations = stage.max_iterations;
     o.keep_iterations = options.keep_iterations;
-    // Downsampled here once (the matcher's own downsampling of a cloud with one centroid per
-    // voxel changes nothing), so that the source can be thinned.
-    const Cloud stage_target = downsampled(target, stage.voxel_leaf_size, 0);
-    const Cloud stage_source = downsampled(source, stage.voxel_leaf_size, stage.max_source_points);
-    out.result = matchClouds(stage_source, stage_target, seed, o);
+    if (s + 1 < options.schedule.size()) {
+      o.transformation_epsilon =
+          std::max(o.transformation_epsilon, kCoarseStageEpsilonShare * stage.voxel_leaf_size);
+      o.rotation_epsilon =
+          std::max(o.rotation_epsilon, kCoarseStageEpsilonShare * stage.voxel_leaf_size);
+    }
+    // Downsampled here once (not again by the matcher), so that the source can be thinned.
+    PreparedCloud tgt(stageTarget(stage.voxel_leaf_size), o.normal_neighbours);
+    PreparedCloud src(downsampled(source.points, stage.voxel_leaf_size, stage.max_source_points),
+                      o.normal_neighbours);
+    out.result = matchPrepared(src, tgt, seed, o, s + 1 == options.schedule.size());
     ++out.summary.stages;
     out.summary.iterations += out.result.iterations;
     out.summary.iteration_poses.insert(out.summary.iteration_poses.end(),

@@ -1,6 +1,7 @@
 #include "SessionTarget.h"
 
 #include <cmath>
+#include <cstdint>
 
 namespace pvgrid::detail {
 namespace {
@@ -31,9 +32,46 @@ std::vector<Eigen::Vector3f> voxelCentroids(const std::vector<Eigen::Vector3f>& 
                                             double leaf) {
   if (leaf <= 0.0)
     return points;
-  TargetAccumulator accumulator(leaf);
-  accumulator.add(points);
-  return accumulator.cloud().points;
+  // Open addressing on the packed voxel key (21 bits per axis: +-1e6 voxels, far beyond any
+  // laser's range): several times faster than std::unordered_map on the matcher's clouds.
+  std::size_t capacity = 64;
+  while (capacity < 2 * points.size())
+    capacity *= 2;
+  const std::size_t mask = capacity - 1;
+  constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
+  std::vector<std::uint64_t> keys(capacity, kEmpty);
+  std::vector<std::uint32_t> slots(capacity);
+  std::vector<Eigen::Vector3d> sums;
+  std::vector<std::uint32_t> counts;
+  sums.reserve(points.size() / 4 + 16);
+  counts.reserve(points.size() / 4 + 16);
+  const double inv_leaf = 1.0 / leaf;
+  const auto axis = [&](float v) {
+    return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(v * inv_leaf)) +
+                                      (1 << 20)) &
+           0x1FFFFF;
+  };
+  for (const Eigen::Vector3f& p : points) {
+    if (!p.allFinite())
+      continue;
+    const std::uint64_t key = axis(p.x()) | (axis(p.y()) << 21) | (axis(p.z()) << 42);
+    std::size_t h = (key * 0x9E3779B97F4A7C15ull) >> 20 & mask;
+    while (keys[h] != kEmpty && keys[h] != key)
+      h = (h + 1) & mask;
+    if (keys[h] == kEmpty) {
+      keys[h] = key;
+      slots[h] = static_cast<std::uint32_t>(sums.size());
+      sums.push_back(p.cast<double>());
+      counts.push_back(1);
+    } else {
+      sums[slots[h]] += p.cast<double>();
+      ++counts[slots[h]];
+    }
+  }
+  std::vector<Eigen::Vector3f> out(sums.size());
+  for (std::size_t i = 0; i < sums.size(); ++i)
+    out[i] = (sums[i] / counts[i]).cast<float>();
+  return out;
 }
 
 void TargetAccumulator::add(const std::vector<Eigen::Vector3f>& points) {

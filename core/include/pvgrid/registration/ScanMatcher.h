@@ -23,6 +23,17 @@ enum class MatchMethod {
   PointToPoint,
 };
 
+/// Which implementation runs the iterations of a match.
+enum class MatchSolver {
+  /// The matcher's own: one Gauss-Newton step of the linearised cost per iteration, its own
+  /// k-d tree, the local planes computed only where a correspondence needs them, parallel over
+  /// the source points (docs/registration.md: 10-20 times faster than PCL's on the sample data).
+  GaussNewton,
+  /// PCL's GeneralizedIterativeClosestPoint, IterativeClosestPointWithNormals and
+  /// IterativeClosestPoint (single-threaded; kept for comparison).
+  Pcl,
+};
+
 /// "gicp", "point-to-plane" or "point-to-point".
 const char* matchMethodName(MatchMethod method);
 /// Parses a matchMethodName; throws InvalidArgument for anything else.
@@ -53,6 +64,11 @@ struct ScanMatcherOptions {
   double max_fitness = 0.04;
   /// Keep the transform after every iteration in MatchResult::iteration_transforms (replay).
   bool keep_iterations = false;
+  /// The implementation of the iterations.
+  MatchSolver solver = MatchSolver::GaussNewton;
+  /// Threads of the own solver's searches and sums (0: every core, at most 8). Results depend
+  /// on the thread count only in the last bits of the sums.
+  int threads = 0;
 };
 
 /// The outcome of one scan match.
