@@ -64,7 +64,8 @@ TrajectoryErrors simulateTrajectory(unsigned seed) {
   const int stops = 60;
   for (int k = 0; k < stops; ++k) {
     const Pose u = k == 0 ? Pose::identity() : kForward;
-    truth = truth.compose(retract(u, gaussianVector(rng, model.sigmas(u))));
+    // The simulator's odometry noise: added to the command's components (Simulator.cpp).
+    truth = truth.compose(Pose::fromVector(u.toVector() + gaussianVector(rng, model.sigmas(u))));
     commanded = commanded.compose(u);
     const Vector6d noise = gaussianVector(rng, (Vector6d() << Eigen::Vector3d::Constant(sigma_z_t),
                                                 Eigen::Vector3d::Constant(sigma_z_r))
@@ -106,6 +107,38 @@ class TestPoseFilters : public QObject {
     QVERIFY(std::abs(s[5] - 0.1 * degToRad(30)) < 1e-12);
     const Matrix6d q = model.covariance(Pose::identity());
     QCOMPARE(q(0, 0), options.odometry_floor_translation * options.odometry_floor_translation);
+  }
+  void odometryCovarianceIsTheCommandNoiseSeenFromThePoseReached() {
+    // Noise added to the components (x, y, z, roll, pitch, yaw) of U, as the simulator adds it,
+    // appears in the tangent of the pose reached as G n; Q must be G diag(sigma^2) G^T. G by
+    // central differences of localDifference(U, U(v + h e_i)).
+    FilterOptions options;
+    options.odometry_epsilon = 0.04;
+    const OdometryModel model(options);
+    const Pose u = Pose::fromXyzRpy(0.7, 0.1, 0.0, degToRad(2.0), degToRad(-3.0), degToRad(25.0));
+    const Vector6d v = u.toVector();
+    Matrix6d g;
+    const double h = 1e-6;
+    for (int i = 0; i < 6; ++i) {
+      Vector6d dv = Vector6d::Zero();
+      dv[i] = h;
+      g.col(i) = (localDifference(u, Pose::fromVector(v + dv)) -
+                  localDifference(u, Pose::fromVector(v - dv))) /
+                 (2.0 * h);
+    }
+    const Vector6d s = model.sigmas(u);
+    const Matrix6d want = g * s.cwiseProduct(s).asDiagonal() * g.transpose();
+    const Matrix6d q = model.covariance(u);
+    QVERIFY2((q - want).cwiseAbs().maxCoeff() < 1e-9 * want.cwiseAbs().maxCoeff(),
+             qPrintable(QString::number((q - want).cwiseAbs().maxCoeff())));
+    // A pure 25 degree turn moves sin(25 deg) of the forward sigma (0.028 m) into y.
+    const Matrix6d turn =
+        model.covariance(Pose::fromXyzRpy(0.7, 0.1, 0.0, 0.0, 0.0, degToRad(25.0)));
+    const double forward = 0.04 * 0.7;
+    const double lateral = std::max(0.04 * 0.1, options.odometry_floor_translation);
+    const double sy2 = std::pow(std::sin(degToRad(25.0)) * forward, 2) +
+                       std::pow(std::cos(degToRad(25.0)) * lateral, 2);
+    QVERIFY(std::abs(turn(1, 1) - sy2) < 1e-12);
   }
   void predictionRotatesThePreviousCovarianceIntoTheNewFrame() {
     // A pure 90 degree turn in place: the old x uncertainty becomes the new y uncertainty.
