@@ -1,10 +1,11 @@
 /// \file CrispIntegrator.cpp
 /// Crisp (OctoMap-equivalent) integration: exactly insertPointCloud with default parameters,
 /// per beam origin. Phase 1 casts rays on worker threads into per-thread bit marks (miss/hit per
-/// cell); phase 2 splits the touched blocks into one part per thread by key, ORs each part's
-/// marks on its own thread, and applies one update per touched cell, block by block, again on
-/// the worker threads (VoxelGrid::gatherMarks). Only creating new grid blocks is serial. Both
-/// phases are independent of the split, so any thread count gives the same grid bit for bit.
+/// cell, each thread taking chunks of consecutive beams on demand); phase 2 splits the touched
+/// blocks into one part per thread by key, ORs each part's marks on its own thread, and applies one
+/// update per touched cell, block by block, again on the worker threads (VoxelGrid::gatherMarks).
+/// Only creating new grid blocks is serial. Both phases are independent of the split, so any thread
+/// count gives the same grid bit for bit.
 
 #include <algorithm>
 #include <cstdlib>
@@ -20,6 +21,9 @@
 
 namespace pvgrid {
 namespace {
+
+/// Beams per chunk handed to a thread (a few hundred microseconds of ray casting).
+constexpr std::size_t kBeamChunk = 2048;
 
 /// Traces one ray: cells near the sensor are marked in the dense near-field bitmap, the others
 /// are stored in `buffer` (the DDA loop makes no calls, so its doubles stay in registers) and
@@ -63,44 +67,52 @@ long traceAndMark(const Eigen::Vector3f& origin, const Eigen::Vector3f& end, dou
   return visited;
 }
 
-/// Casts beams [begin, end) of `cloud` into `marks`; returns ray steps and skipped beams.
-void castBeams(const Cloud& cloud, std::size_t begin, std::size_t end,
-               const OccupancyOptions& options, double inv_resolution, detail::NearFieldMarks& near,
-               detail::SweepMarks& marks, std::size_t& steps, std::size_t& skipped) {
+/// Casts the beams of the chunks this thread takes from `queue` into `marks`; adds ray steps
+/// and skipped beams. The near-field cube is centred on the sweep's first origin (a sweep's
+/// origins lie close together), for every thread.
+void castBeams(const Cloud& cloud, detail::ChunkQueue& queue, const OccupancyOptions& options,
+               double inv_resolution, detail::NearFieldMarks& near, detail::SweepMarks& marks,
+               std::size_t& steps, std::size_t& skipped) {
   const double resolution = options.resolution;
   const double max_range = options.max_range;
   double no_return_length = options.no_return_free_length;
   if (max_range > 0.0)
     no_return_length = std::min(no_return_length, max_range);
   std::vector<VoxelKey> buffer(4096);
-  if (begin < end) {
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
     VoxelKey center;
-    if (detail::keyOfChecked(cloud.origins[begin], inv_resolution, center))
+    if (detail::keyOfChecked(cloud.origins[i], inv_resolution, center)) {
       near.center(center);
+      break;
+    }
   }
-  for (std::size_t i = begin; i < end; ++i) {
-    const Eigen::Vector3f& origin = cloud.origins[i];
-    const Eigen::Vector3f& point = cloud.points[i];
-    long visited = 0;
-    if (cloud.kinds[i] == BeamKind::Hit) {
-      if (max_range < 0.0 || detail::octomapNorm(point - origin) <= max_range) {
-        visited = traceAndMark(origin, point, resolution, inv_resolution, buffer, near, marks);
-        VoxelKey key;
-        if (detail::keyOfChecked(point, inv_resolution, key)) {
-          marks.at(blockKeyOf(key)).hit.set(cellOffsetInBlock(key));
+  std::size_t begin = 0;
+  std::size_t end = 0;
+  while (queue.next(begin, end)) {
+    for (std::size_t i = begin; i < end; ++i) {
+      const Eigen::Vector3f& origin = cloud.origins[i];
+      const Eigen::Vector3f& point = cloud.points[i];
+      long visited = 0;
+      if (cloud.kinds[i] == BeamKind::Hit) {
+        if (max_range < 0.0 || detail::octomapNorm(point - origin) <= max_range) {
+          visited = traceAndMark(origin, point, resolution, inv_resolution, buffer, near, marks);
+          VoxelKey key;
+          if (detail::keyOfChecked(point, inv_resolution, key)) {
+            marks.at(blockKeyOf(key)).hit.set(cellOffsetInBlock(key));
+          }
+        } else {
+          const Eigen::Vector3f cut = detail::cutRay(origin, point, max_range);
+          visited = traceAndMark(origin, cut, resolution, inv_resolution, buffer, near, marks);
         }
-      } else {
-        const Eigen::Vector3f cut = detail::cutRay(origin, point, max_range);
+      } else if (cloud.kinds[i] == BeamKind::NoReturn && no_return_length > 0.0) {
+        const Eigen::Vector3f cut = detail::cutRay(origin, point, no_return_length);
         visited = traceAndMark(origin, cut, resolution, inv_resolution, buffer, near, marks);
       }
-    } else if (cloud.kinds[i] == BeamKind::NoReturn && no_return_length > 0.0) {
-      const Eigen::Vector3f cut = detail::cutRay(origin, point, no_return_length);
-      visited = traceAndMark(origin, cut, resolution, inv_resolution, buffer, near, marks);
-    }
-    if (visited < 0) {
-      ++skipped;
-    } else {
-      steps += static_cast<std::size_t>(visited);
+      if (visited < 0) {
+        ++skipped;
+      } else {
+        steps += static_cast<std::size_t>(visited);
+      }
     }
   }
   near.flushInto(marks);
@@ -116,11 +128,11 @@ IntegrationStats VoxelGrid::integrateCrisp(const Cloud& cloud, int stop) {
   prepareMarks(threads, false);
   std::vector<std::size_t> steps(threads, 0);
   std::vector<std::size_t> skipped(threads, 0);
+  // Chunks of consecutive beams, taken on demand: the halves of a sweep can differ several
+  // times in ray length (near walls on one side, open space on the other).
+  detail::ChunkQueue queue(cloud.size(), kBeamChunk);
   detail::runParallel(threads, [&](int t) {
-    std::size_t begin = 0;
-    std::size_t end = 0;
-    detail::shareOf(cloud.size(), threads, t, begin, end);
-    castBeams(cloud, begin, end, options_, inv_resolution_, scratch_->near[t], scratch_->marks[t],
+    castBeams(cloud, queue, options_, inv_resolution_, scratch_->near[t], scratch_->marks[t],
               steps[t], skipped[t]);
   });
   for (int t = 0; t < threads; ++t) {

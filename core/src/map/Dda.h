@@ -97,6 +97,13 @@ inline long traceFreeCells(const Eigen::Vector3f& origin, const Eigen::Vector3f&
   const int edge_y = sy > 0 ? 0 : kBlockEdge - 1;
   const int edge_z = sz > 0 ? 0 : kBlockEdge - 1;
   constexpr int kLocal = kBlockEdge - 1;
+  // Every step moves one axis by one cell towards the end cell, so `remaining` (the Manhattan
+  // distance left, counted down) is 0 whenever the key equals the end key: the keys are
+  // compared only then (an axis that overshoots by rounding makes remaining < 0 for good, and
+  // the key can never equal the end key again, as the steps are monotone).
+  long remaining = long(sx) * (long(key_end.x) - key.x) + long(sy) * (long(key_end.y) - key.y) +
+                   long(sz) * (long(key_end.z) - key.z);
+  const bool stops = stop_distance < std::numeric_limits<double>::infinity();
   for (;;) {
     double t_entry;
     bool new_block;
@@ -116,11 +123,11 @@ inline long traceFreeCells(const Eigen::Vector3f& origin, const Eigen::Vector3f&
       tz += dz;
       new_block = (key.z & kLocal) == edge_z;
     }
-    if (key == key_end)
+    if (--remaining == 0 && key == key_end)
       break;
     if (std::min(std::min(tx, ty), tz) > length_d)
       break;
-    if (t_entry >= stop_distance)
+    if (stops && t_entry >= stop_distance)
       break;
     visit(key, new_block);
     ++visited;

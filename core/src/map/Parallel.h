@@ -3,6 +3,8 @@
 /// Runs a function on a fixed number of threads and rethrows the first exception in the caller.
 /// Private to the map code.
 
+#include <atomic>
+#include <cstddef>
 #include <exception>
 #include <mutex>
 #include <thread>
@@ -38,6 +40,28 @@ void runParallel(int threads, F&& f) {
   if (failure)
     std::rethrow_exception(failure);
 }
+
+/// Hands out the items 0 .. n-1 in chunks of consecutive items to whichever thread asks next, so
+/// that threads whose items are cheap (short rays) take more of them and all finish together.
+/// Consecutive items stay together (neighbouring beams cross the same cells).
+class ChunkQueue {
+ public:
+  /// n items in chunks of `chunk` (> 0).
+  ChunkQueue(std::size_t n, std::size_t chunk) : n_(n), chunk_(chunk) {}
+  /// The next chunk [begin, end); false when all items are handed out.
+  bool next(std::size_t& begin, std::size_t& end) {
+    begin = next_.fetch_add(chunk_, std::memory_order_relaxed);
+    if (begin >= n_)
+      return false;
+    end = begin + chunk_ < n_ ? begin + chunk_ : n_;
+    return true;
+  }
+
+ private:
+  std::atomic<std::size_t> next_{0};
+  std::size_t n_;
+  std::size_t chunk_;
+};
 
 /// The [begin, end) share of thread t of n items split into `threads` contiguous parts.
 inline void shareOf(std::size_t n, int threads, int t, std::size_t& begin, std::size_t& end) {
