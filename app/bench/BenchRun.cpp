@@ -15,6 +15,7 @@
 
 #include <octomap/OcTree.h>
 
+#include "CoreScaling.h"
 #include "OctomapComparison.h"
 #include "pvgrid/Error.h"
 #include "pvgrid/map/VoxelGrid.h"
@@ -152,6 +153,7 @@ std::vector<BenchCase> benchAgainstOctomap(const BenchInput& input, double resol
     std::vector<double> wall;
     std::vector<double> cpu;
     BenchCase c;
+    const double scaling_before = coreScaling(thread_count);
     for (int r = 0; r <= run.runs; ++r) {
       grid.reset();
       const Stopwatch watch;
@@ -162,6 +164,7 @@ std::vector<BenchCase> benchAgainstOctomap(const BenchInput& input, double resol
         cpu.push_back(t.cpu);
       }
     }
+    c.core_scaling = std::min(scaling_before, coreScaling(thread_count));
     if (run.measure_rss) {
       c.pvgrid_peak_rss = peakRssGrowthInChild([&] {
         std::size_t steps = 0;

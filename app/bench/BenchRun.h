@@ -116,6 +116,10 @@ struct BenchCase {
   std::size_t pvgrid_peak_rss = 0;
   /// The same for OctoMap.
   std::size_t octomap_peak_rss = 0;
+  /// Cores' worth of CPU `threads` threads of a compute loop got around this case's pvgrid runs
+  /// (the smaller of the checks before and after them; coreScaling): a two-thread timing shows
+  /// scaling only when this is near 2.
+  double core_scaling = 1.0;
   /// same_state / union_cells (1 when both maps are empty).
   double agreement() const { return union_cells ? double(same_state) / double(union_cells) : 1.0; }
 };

@@ -5,7 +5,7 @@
 # a test). Built with the project's flags (Release: -O3 -DNDEBUG) like liboctomap's own inlined
 # code.
 if(PVGRID_WITH_OCTOMAP)
-  add_library(pvgrid_bench_support STATIC BenchRun.cpp OctomapComparison.cpp)
+  add_library(pvgrid_bench_support STATIC BenchRun.cpp CoreScaling.cpp OctomapComparison.cpp)
   target_include_directories(pvgrid_bench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_include_directories(pvgrid_bench_support SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
   target_link_libraries(pvgrid_bench_support PUBLIC pvgrid::core PRIVATE pvgrid_warnings

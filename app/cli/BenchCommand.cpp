@@ -74,6 +74,7 @@ nlohmann::ordered_json caseJson(const bench::BenchCase& c, const std::string& in
       c.pvgrid_peak_rss ? nlohmann::ordered_json(c.pvgrid_peak_rss) : nullptr;
   j["octomap_peak_rss_bytes"] =
       c.octomap_peak_rss ? nlohmann::ordered_json(c.octomap_peak_rss) : nullptr;
+  j["core_scaling"] = finiteOrNull(c.core_scaling);
   j["input"] = input;
   return j;
 }
@@ -180,7 +181,10 @@ Command benchCommand() {
       "pvgrid_free, octomap_free, agreement (share of cells known to either map that both\n"
       "classify the same), same_log_odds, union_cells, pvgrid_bytes, octomap_bytes,\n"
       "memory_ratio, pvgrid_peak_rss_bytes, octomap_peak_rss_bytes (null unless\n"
-      "--measure-rss) and input. Numbers that are not finite are printed as null.";
+      "--measure-rss), core_scaling and input. Numbers that are not finite are printed as\n"
+      "null. core_scaling: how many cores' worth of CPU that many threads of a compute loop\n"
+      "got around the case's runs (2 = two idle cores; near 1 on a busy or throttled machine,\n"
+      "when a two-thread time says nothing about scaling).";
   c.options = {{"against", "octomap", "the reference implementation (only octomap)"},
                {"resolution", "R", "cell edge(s) in metres; repeatable, comma-separated"},
                {"threads", "N", "pvgrid worker threads; repeatable, comma-separated (default 1)"},
