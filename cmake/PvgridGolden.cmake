@@ -54,7 +54,7 @@ function(pvgrid_add_window_golden_test)
   set(_config "${PROJECT_BINARY_DIR}/golden/${ARG_NAME}-config")
   set_tests_properties(golden_${ARG_NAME} PROPERTIES
     ENVIRONMENT "XDG_CONFIG_HOME=${_config};PVGRID_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
-    LABELS "golden;gui" TIMEOUT 300)
+    LABELS "golden;gui" TIMEOUT ${PVGRID_SHORT_TEST_TIMEOUT})
 endfunction()
 
 function(pvgrid_add_golden_test)
@@ -66,5 +66,5 @@ function(pvgrid_add_golden_test)
                         ${ARG_TOLERANCE} "${ARG_MEAN}" "${ARG_THRESHOLD}" render ${ARG_ARGS})
   set_tests_properties(golden_${ARG_NAME} PROPERTIES
     ENVIRONMENT "DISPLAY=;PVGRID_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
-    LABELS "golden;render" TIMEOUT 300)
+    LABELS "golden;render" TIMEOUT ${PVGRID_SHORT_TEST_TIMEOUT})
 endfunction()

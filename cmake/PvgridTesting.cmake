@@ -1,3 +1,13 @@
+# Test timeouts in seconds, written once: sanitizer builds run the registration and the GUI
+# several times slower.
+if(PVGRID_SANITIZE)
+  set(PVGRID_TEST_TIMEOUT 3600)
+  set(PVGRID_SHORT_TEST_TIMEOUT 3600)
+else()
+  set(PVGRID_TEST_TIMEOUT 600)
+  set(PVGRID_SHORT_TEST_TIMEOUT 300)
+endif()
+
 # pvgrid_add_qtest(NAME <name> SOURCES <files...> LIBS <targets...> [GUI] [LABELS <labels...>])
 # One QtTest executable per module, registered with CTest. GUI tests need an X display: the test
 # command runs the suite under xvfb-run; every other test runs with DISPLAY unset.
@@ -14,11 +24,6 @@ function(pvgrid_add_qtest)
   else()
     list(APPEND _env "QT_QPA_PLATFORM=offscreen" "DISPLAY=")
   endif()
-  # Sanitizer builds run the registration several times slower.
-  set(_timeout 600)
-  if(PVGRID_SANITIZE)
-    set(_timeout 3600)
-  endif()
   set_tests_properties(${ARG_NAME} PROPERTIES ENVIRONMENT "${_env}" LABELS "${ARG_LABELS}"
-                                              TIMEOUT ${_timeout})
+                                              TIMEOUT ${PVGRID_TEST_TIMEOUT})
 endfunction()
