@@ -127,8 +127,7 @@ void SideBySideView::showStep(int step, bool refit) {
   const std::shared_ptr<const VoxelGrid> map =
       map_scene.voxels.empty() ? nullptr : map_scene.voxels.front().grid;
   const bool same_count =
-      map == counted_.map && range_.min == counted_.range.min && range_.max == counted_.range.max &&
-      range_.min_exclusive == counted_.range.min_exclusive && max_z_ == counted_.max_z;
+      map == counted_.map && range_ == counted_.range && max_z_ == counted_.max_z;
   if (!same_count) {
     shown_cells_ = 0;
     if (map) {

@@ -8,17 +8,13 @@
 namespace pvgrid {
 namespace {
 
-bool sameRange(const ProbabilityRange& a, const ProbabilityRange& b) {
-  return a.min == b.min && a.max == b.max && a.min_exclusive == b.min_exclusive;
-}
-
 bool sameRgb(const Rgb& a, const Rgb& b) {
   return a.r == b.r && a.g == b.g && a.b == b.b;
 }
 
 /// True when both layers draw the same picture: the same grid object and every option equal.
 bool sameLayer(const VoxelLayer& a, const VoxelLayer& b) {
-  return a.grid == b.grid && sameRange(a.range, b.range) && a.color_map == b.color_map &&
+  return a.grid == b.grid && a.range == b.range && a.color_map == b.color_map &&
          a.max_z == b.max_z && a.opacity == b.opacity && a.show_free == b.show_free &&
          a.show_unknown == b.show_unknown && a.context_opacity == b.context_opacity &&
          a.flat == b.flat && sameRgb(a.flat_color, b.flat_color) &&

@@ -30,6 +30,12 @@ struct ProbabilityRange {
 
   /// True when p lies in the range.
   bool contains(double p) const { return (min_exclusive ? p > min : p >= min) && p <= max; }
+  /// The same range (every field equal).
+  bool operator==(const ProbabilityRange& other) const {
+    return min == other.min && max == other.max && min_exclusive == other.min_exclusive;
+  }
+  /// Not operator==.
+  bool operator!=(const ProbabilityRange& other) const { return !(*this == other); }
 };
 
 /// Parses "P_MIN:P_MAX" (closed range, 0 <= P_MIN <= P_MAX <= 1); throws InvalidArgument.
