@@ -40,6 +40,7 @@ add_library(pvgrid_core
   src/registration/SessionFilter.cpp
   src/registration/SessionMatching.cpp
   src/registration/SessionTarget.cpp
+  src/registration/StageTargets.cpp
   src/sweep/Cloud.cpp
   src/sweep/SensorModel.cpp
   src/sweep/Sweep.cpp

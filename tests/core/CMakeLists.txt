@@ -3,6 +3,8 @@ pvgrid_add_qtest(NAME test_core_pose_fusion SOURCES pose/TestGaussianFusion.cpp 
 pvgrid_add_qtest(NAME test_core_pose_filters SOURCES pose/TestPoseFilters.cpp LIBS pvgrid::core)
 pvgrid_add_qtest(NAME test_core_registration SOURCES registration/TestScanMatcher.cpp LIBS pvgrid::core)
 pvgrid_add_qtest(NAME test_core_kdtree SOURCES registration/TestPointKdTree.cpp LIBS pvgrid::core)
+pvgrid_add_qtest(NAME test_core_registration_targets SOURCES registration/TestStageTargets.cpp
+  LIBS pvgrid::core)
 pvgrid_add_qtest(NAME test_core_sweep SOURCES sweep/TestSweepConversion.cpp LIBS pvgrid::core)
 pvgrid_add_qtest(NAME test_core_sim SOURCES sim/TestSimulator.cpp LIBS pvgrid::core)
 pvgrid_add_qtest(NAME test_core_io

@@ -5,13 +5,18 @@
 /// the largest w_n of any beam, so one beam per cell gives exactly crisp mode when sigma is much
 /// smaller than a cell. Misses stop free_stop_sigmas * sigma before the end point. A cell both
 /// crossed and hit with weight W receives W * l_hit + (1 - W) * l_miss (W = 1: hit wins).
+/// The rays are cast as in crisp mode (chunks of beams taken on demand, misses near the sensor
+/// in the dense near-field bitmap): marks are ORs and weights maxima, so the grid does not depend
+/// on the split.
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 
 #include "CellArrayPool.h"
 #include "Dda.h"
+#include "NearFieldMarks.h"
 #include "Parallel.h"
 #include "SweepMarks.h"
 #include "pvgrid/map/VoxelGrid.h"
@@ -26,15 +31,50 @@ constexpr float kMinWeight = 1e-3f;
 /// Most cells per axis a hit is spread over (bounds the work of a very wide Gaussian).
 constexpr int kMaxSpreadCells = 64;
 
-struct MissMarker {
-  detail::SweepMarks& marks;
-  detail::MarkBlock* current = nullptr;
-  void operator()(const VoxelKey& key, bool new_block) {
-    if (new_block)
-      current = &marks.at(blockKeyOf(key));
-    current->miss.set(cellOffsetInBlock(key));
+/// Beams per chunk handed to a thread (a few hundred microseconds of ray casting).
+constexpr std::size_t kBeamChunk = 2048;
+
+/// Traces the free cells of one ray up to `stop` (as traceFreeCells): cells near the sensor
+/// are marked in the dense near-field bitmap, the others are stored in `buffer` (the DDA loop
+/// makes no calls) and then marked in the hashed blocks, looking a block up only when the ray
+/// enters it. The same marks as marking every cell in `marks` directly.
+long traceAndMark(const Eigen::Vector3f& origin, const Eigen::Vector3f& end, double resolution,
+                  double inv_resolution, double stop, std::vector<VoxelKey>& buffer,
+                  detail::NearFieldMarks& near, detail::SweepMarks& marks) {
+  VoxelKey a;
+  VoxelKey b;
+  if (!detail::keyOfChecked(origin, inv_resolution, a) ||
+      !detail::keyOfChecked(end, inv_resolution, b)) {
+    return -1;
   }
-};
+  // The DDA visits at most one cell per unit of Manhattan distance, plus the origin's cell.
+  const std::size_t bound = std::size_t(std::abs(long(b.x) - a.x)) +
+                            std::size_t(std::abs(long(b.y) - a.y)) +
+                            std::size_t(std::abs(long(b.z) - a.z)) + 1;
+  if (buffer.size() < bound)
+    buffer.resize(2 * bound);
+  VoxelKey* out = buffer.data();
+  const detail::NearFieldMarks::Cursor cursor = near.cursor();
+  const long visited = detail::traceFreeCells(origin, end, resolution, inv_resolution, stop,
+                                              [&out, cursor](const VoxelKey& key, bool) {
+                                                if (!cursor.mark(key))
+                                                  *out++ = key;
+                                              });
+  const long far = out - buffer.data();
+  BlockKey current{0, 0, 0};
+  std::uint64_t* words = nullptr;
+  for (long i = 0; i < far; ++i) {
+    const VoxelKey& key = buffer[i];
+    const BlockKey block = blockKeyOf(key);
+    if (words == nullptr || block != current) {
+      words = marks.at(block).miss.words;
+      current = block;
+    }
+    const int offset = cellOffsetInBlock(key);
+    words[offset >> 6] |= std::uint64_t(1) << (offset & 63);
+  }
+  return visited;
+}
 
 /// Per-axis Gaussian masses of the cells [first, first + count) around coordinate `mean`.
 int axisWeights(double mean, double sigma, double resolution, double inv_resolution, double radius,
@@ -63,6 +103,10 @@ void spreadHit(const Eigen::Vector3f& point, double sigma, const OccupancyOption
   for (int a = 0; a < 3; ++a) {
     count[a] = axisWeights(point[a], sigma, resolution, inv_resolution, radius, first[a], w[a]);
   }
+  // The block of the previous cell is looked up again only when the cell leaves it.
+  BlockKey current{0, 0, 0};
+  std::uint32_t b = 0;
+  bool have_block = false;
   for (int k = 0; k < count[2]; ++k) {
     for (int j = 0; j < count[1]; ++j) {
       const double wzy = w[2][k] * w[1][j];
@@ -73,7 +117,12 @@ void spreadHit(const Eigen::Vector3f& point, double sigma, const OccupancyOption
         if (weight < kMinWeight)
           continue;
         const VoxelKey key{first[0] + i, first[1] + j, first[2] + k};
-        const std::uint32_t b = marks.indexOf(blockKeyOf(key));
+        const BlockKey block = blockKeyOf(key);
+        if (!have_block || block != current) {
+          b = marks.indexOf(block);
+          current = block;
+          have_block = true;
+        }
         const int offset = cellOffsetInBlock(key);
         marks.blocks()[b].hit.set(offset);
         float& stored = marks.weights(b).weight[offset];
@@ -83,10 +132,13 @@ void spreadHit(const Eigen::Vector3f& point, double sigma, const OccupancyOption
   }
 }
 
-void castBeamsRelaxed(const Cloud& cloud, std::size_t begin, std::size_t end,
+/// Casts the beams of the chunks this thread takes from `queue` into `marks` (misses through
+/// the near-field bitmap `near`, centred on the sweep's first origin); adds ray steps and
+/// skipped beams.
+void castBeamsRelaxed(const Cloud& cloud, detail::ChunkQueue& queue,
                       const OccupancyOptions& options, const SensorModel& sensor,
-                      double inv_resolution, detail::SweepMarks& marks, std::size_t& steps,
-                      std::size_t& skipped) {
+                      double inv_resolution, detail::NearFieldMarks& near,
+                      detail::SweepMarks& marks, std::size_t& steps, std::size_t& skipped) {
   constexpr double kNoStop = std::numeric_limits<double>::infinity();
   const double resolution = options.resolution;
   const double max_range = options.max_range;
@@ -94,36 +146,51 @@ void castBeamsRelaxed(const Cloud& cloud, std::size_t begin, std::size_t end,
   if (max_range > 0.0)
     no_return_length = std::min(no_return_length, max_range);
   const double pose_var = options.sigma_pose * options.sigma_pose;
-  for (std::size_t i = begin; i < end; ++i) {
-    const Eigen::Vector3f& origin = cloud.origins[i];
-    const Eigen::Vector3f& point = cloud.points[i];
-    MissMarker marker{marks};
-    long visited = 0;
-    if (cloud.kinds[i] == BeamKind::Hit) {
-      const double range = detail::octomapNorm(point - origin);
-      if (max_range < 0.0 || range <= max_range) {
-        const double range_sigma = sensor.rangeSigma(range);
-        const double sigma = std::sqrt(range_sigma * range_sigma + pose_var);
-        const double stop = static_cast<float>(range) - options.free_stop_sigmas * sigma;
-        visited = detail::traceFreeCells(origin, point, resolution, inv_resolution, stop, marker);
-        VoxelKey key;
-        if (detail::keyOfChecked(point, inv_resolution, key) && sigma > 0.0) {
-          spreadHit(point, sigma, options, inv_resolution, marks);
-        }
-      } else {
-        const Eigen::Vector3f cut = detail::cutRay(origin, point, max_range);
-        visited = detail::traceFreeCells(origin, cut, resolution, inv_resolution, kNoStop, marker);
-      }
-    } else if (cloud.kinds[i] == BeamKind::NoReturn && no_return_length > 0.0) {
-      const Eigen::Vector3f cut = detail::cutRay(origin, point, no_return_length);
-      visited = detail::traceFreeCells(origin, cut, resolution, inv_resolution, kNoStop, marker);
-    }
-    if (visited < 0) {
-      ++skipped;
-    } else {
-      steps += static_cast<std::size_t>(visited);
+  std::vector<VoxelKey> buffer(4096);
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    VoxelKey center;
+    if (detail::keyOfChecked(cloud.origins[i], inv_resolution, center)) {
+      near.center(center);
+      break;
     }
   }
+  std::size_t begin = 0;
+  std::size_t end = 0;
+  while (queue.next(begin, end)) {
+    for (std::size_t i = begin; i < end; ++i) {
+      const Eigen::Vector3f& origin = cloud.origins[i];
+      const Eigen::Vector3f& point = cloud.points[i];
+      long visited = 0;
+      if (cloud.kinds[i] == BeamKind::Hit) {
+        const double range = detail::octomapNorm(point - origin);
+        if (max_range < 0.0 || range <= max_range) {
+          const double range_sigma = sensor.rangeSigma(range);
+          const double sigma = std::sqrt(range_sigma * range_sigma + pose_var);
+          const double stop = static_cast<float>(range) - options.free_stop_sigmas * sigma;
+          visited =
+              traceAndMark(origin, point, resolution, inv_resolution, stop, buffer, near, marks);
+          VoxelKey key;
+          if (detail::keyOfChecked(point, inv_resolution, key) && sigma > 0.0) {
+            spreadHit(point, sigma, options, inv_resolution, marks);
+          }
+        } else {
+          const Eigen::Vector3f cut = detail::cutRay(origin, point, max_range);
+          visited =
+              traceAndMark(origin, cut, resolution, inv_resolution, kNoStop, buffer, near, marks);
+        }
+      } else if (cloud.kinds[i] == BeamKind::NoReturn && no_return_length > 0.0) {
+        const Eigen::Vector3f cut = detail::cutRay(origin, point, no_return_length);
+        visited =
+            traceAndMark(origin, cut, resolution, inv_resolution, kNoStop, buffer, near, marks);
+      }
+      if (visited < 0) {
+        ++skipped;
+      } else {
+        steps += static_cast<std::size_t>(visited);
+      }
+    }
+  }
+  near.flushInto(marks);
 }
 
 }  // namespace
@@ -135,14 +202,15 @@ IntegrationStats VoxelGrid::integrateRelaxed(const Cloud& cloud, int stop,
   stats.beams = cloud.size();
   const int threads = threadCount(cloud.size());
   prepareMarks(threads, true);
+  scratch_->near.resize(static_cast<std::size_t>(threads));
   std::vector<std::size_t> steps(threads, 0);
   std::vector<std::size_t> skipped(threads, 0);
+  // Chunks of consecutive beams, taken on demand; marks are ORs and weights maxima, so the
+  // result does not depend on which thread cast which beam.
+  detail::ChunkQueue queue(cloud.size(), kBeamChunk);
   detail::runParallel(threads, [&](int t) {
-    std::size_t begin = 0;
-    std::size_t end = 0;
-    detail::shareOf(cloud.size(), threads, t, begin, end);
-    castBeamsRelaxed(cloud, begin, end, options_, sensor, inv_resolution_, scratch_->marks[t],
-                     steps[t], skipped[t]);
+    castBeamsRelaxed(cloud, queue, options_, sensor, inv_resolution_, scratch_->near[t],
+                     scratch_->marks[t], steps[t], skipped[t]);
   });
   for (int t = 0; t < threads; ++t) {
     stats.ray_steps += steps[t];

@@ -15,26 +15,31 @@ constexpr std::int32_t kLeafSize = 8;
 }  // namespace
 
 /// The k best candidates so far, sorted by squared distance (insertion into a short array).
+/// Searches of up to kLocalK neighbours work on arrays of this struct (kept in cache and
+/// registers, not behind the caller's vectors), larger ones on the caller's vectors.
 struct PointKdTree::Best {
+  static constexpr int kLocalK = 32;
   int k = 0;
   int count = 0;
-  std::vector<int>* indices = nullptr;
-  std::vector<float>* squared = nullptr;
+  int* indices = nullptr;
+  float* squared = nullptr;
+  int local_indices[kLocalK];
+  float local_squared[kLocalK];
 
   float bound() const {
-    return count < k ? std::numeric_limits<float>::infinity() : (*squared)[count - 1];
+    return count < k ? std::numeric_limits<float>::infinity() : squared[count - 1];
   }
   void offer(int index, float d) {
-    if (count == k && !(d < (*squared)[count - 1]))
+    if (count == k && !(d < squared[count - 1]))
       return;
     int i = count < k ? count++ : count - 1;
-    while (i > 0 && (*squared)[i - 1] > d) {
-      (*squared)[i] = (*squared)[i - 1];
-      (*indices)[i] = (*indices)[i - 1];
+    while (i > 0 && squared[i - 1] > d) {
+      squared[i] = squared[i - 1];
+      indices[i] = indices[i - 1];
       --i;
     }
-    (*squared)[i] = d;
-    (*indices)[i] = index;
+    squared[i] = d;
+    indices[i] = index;
   }
 };
 
@@ -127,11 +132,14 @@ int PointKdTree::nearestK(const Eigen::Vector3f& query, int k, std::vector<int>&
     return 0;
   Best best;
   best.k = k;
-  best.indices = &indices;
-  best.squared = &squared;
+  const bool local = k <= Best::kLocalK;
+  best.indices = local ? best.local_indices : indices.data();
+  best.squared = local ? best.local_squared : squared.data();
   searchK(0, query, best);
-  for (int i = 0; i < best.count; ++i)
-    indices[static_cast<std::size_t>(i)] = order_[static_cast<std::size_t>(indices[i])];
+  for (int i = 0; i < best.count; ++i) {
+    indices[static_cast<std::size_t>(i)] = order_[static_cast<std::size_t>(best.indices[i])];
+    squared[static_cast<std::size_t>(i)] = best.squared[i];
+  }
   return best.count;
 }
 

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <string>
 
 #include "SessionAccuracy.h"
@@ -35,6 +36,34 @@ Cloud occupiedCentres(const VoxelGrid& grid) {
       cloud.add(grid.centerOf(key).cast<float>(), zero, BeamKind::Hit);
   });
   return cloud;
+}
+
+/// Cells of z per slab of gradientOfRegion.
+constexpr std::int32_t kGradientSlabCells = 16;
+
+/// The gradient of the probability field over the cells of `region` (the field is not kept).
+/// Computed in slabs of z, each exported with one more cell on both sides so that every cell
+/// gets the differences it has in the whole box: a few megabytes of arrays at a time (reused
+/// by the allocator) instead of the whole box's, whose fresh pages cost more than the
+/// differences.
+void gradientOfRegion(const VoxelGrid& grid, const Aabb& region) {
+  const double inv = 1.0 / grid.resolution();
+  CellBox box;
+  for (int a = 0; a < 3; ++a) {
+    if (!cellIndexChecked(region.min[a], inv, box.min[a]) ||
+        !cellIndexChecked(region.max[a], inv, box.max[a]))
+      throw InvalidArgument("dense volume: region leaves the grid's index range");
+  }
+  if (box.isEmpty() || box.min.y > box.max.y || box.min.z > box.max.z)
+    return;
+  for (std::int32_t z = box.min.z; z <= box.max.z; z += kGradientSlabCells) {
+    CellBox slab = box;
+    slab.min.z = std::max(box.min.z, z - 1);
+    slab.max.z = static_cast<std::int32_t>(
+        std::min<std::int64_t>(box.max.z, std::int64_t(z) + kGradientSlabCells));
+    const GradientField field = computeGradient(exportDenseVolume(grid, slab));
+    (void)field;
+  }
 }
 
 /// Reports progress of step `k` of the run from `first` to `last`, part `part` of 6.
@@ -188,11 +217,14 @@ void RegistrationSession::runStep(int k, int first, int last, Progress& progress
   if (options_.filter != "odometry" && has_map) {
     report(progress, first, last, k, 1, "matching");
     const Cloud source = detail::matchableHits(cloud, options_.match_max_range);
-    const Cloud target =
-        options_.target == MatchTarget::RegisteredClouds ? target_->cloud() : occupiedCentres(map_);
     try {
+      // The registered clouds' stage targets are kept by target_ across steps.
       detail::ScheduledMatch match =
-          detail::matchWithSchedule(source, target, predicted.prior.mean, options_, progress);
+          options_.target == MatchTarget::RegisteredClouds
+              ? detail::matchWithSchedule(source, *target_, predicted.prior.mean, options_,
+                                          progress)
+              : detail::matchWithSchedule(source, occupiedCentres(map_), predicted.prior.mean,
+                                          options_, progress);
       rec.match = std::move(match.summary);
       if (match.result.accepted)
         measurement = PoseWithCovariance{match.result.transform, match.result.covariance};
@@ -256,11 +288,8 @@ void RegistrationSession::runStep(int k, int first, int last, Progress& progress
     const Eigen::Vector3d r = Eigen::Vector3d::Constant(options_.gradient_radius);
     region.min = region.min.cwiseMax(centre - r);
     region.max = region.max.cwiseMin(centre + r);
-    if (!region.isEmpty()) {
-      const DenseVolume volume = exportDenseVolume(map_, region);
-      const GradientField field = computeGradient(volume);
-      (void)field;
-    }
+    if (!region.isEmpty())
+      gradientOfRegion(map_, region);
   }
   rec.timings.gradient_ms = msSince(t);
   rec.timings.step_ms = rec.timings.conversion_ms + rec.timings.matching_ms +

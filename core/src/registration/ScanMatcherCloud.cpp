@@ -115,7 +115,9 @@ PreparedCloud::PreparedCloud(std::vector<Eigen::Vector3f> points, int neighbours
     : points_(std::move(points)), neighbours_(neighbours) {
   tree_.build(points_);
   normals_.assign(points_.size(), Eigen::Vector3f::Zero());
-  covariances_.assign(points_.size(), Eigen::Matrix3d::Identity());
+  // Left uninitialised (Eigen's default constructor): computePlane writes each one it computes,
+  // and only computed ones are read; the pages of a large target's unused ones are never touched.
+  covariances_.resize(points_.size());
   computed_.assign(points_.size(), 0);
 }
 
@@ -128,6 +130,7 @@ const PclCloud::Ptr& PreparedCloud::pcl() const {
 void PreparedCloud::computePlane(std::size_t i, std::vector<int>& indices,
                                  std::vector<float>& squared) {
   computed_[i] = 1;
+  covariances_[i].setIdentity();
   const int found = tree_.tree().nearestK(points_[i], neighbours_, indices, squared);
   if (found < 3)
     return;

@@ -65,7 +65,8 @@ class PreparedCloud {
   /// points not yet computed are zero too).
   const std::vector<Eigen::Vector3f>& normals() const { return normals_; }
   /// GICP covariance of point i (PCL's: the local covariance with its two largest eigenvalues
-  /// set to 1 and the smallest to 0.001).
+  /// set to 1 and the smallest to 0.001; identity where the neighbourhood is too small). Only
+  /// for points whose plane is computed (ensurePlanes).
   const Eigen::Matrix3d& covariance(std::size_t i) const { return covariances_[i]; }
 
  private:

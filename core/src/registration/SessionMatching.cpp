@@ -4,6 +4,7 @@
 
 #include "ScanMatcherDetail.h"
 #include "SessionTarget.h"
+#include "StageTargets.h"
 
 namespace pvgrid::detail {
 namespace {
@@ -29,26 +30,27 @@ std::vector<Eigen::Vector3f> downsampled(const std::vector<Eigen::Vector3f>& poi
   return out;
 }
 
-}  // namespace
-
-ScheduledMatch matchWithSchedule(const Cloud& source, const Cloud& target, const Pose& guess,
-                                 const RegistrationOptions& options, const Progress& progress) {
-  ScheduledMatch out;
-  out.summary.attempted = true;
-  Pose seed = guess;
-  // The stages' targets, finest first, each from the previous one (centroids of centroids):
-  // one pass over the whole target instead of one per stage.
+/// The schedule's leaves, ascending and unique.
+std::vector<double> stageLeaves(const RegistrationOptions& options) {
   std::vector<double> leaves;
   for (const MatchStage& stage : options.schedule)
     leaves.push_back(stage.voxel_leaf_size);
   std::sort(leaves.begin(), leaves.end());
   leaves.erase(std::unique(leaves.begin(), leaves.end()), leaves.end());
-  std::vector<std::vector<Eigen::Vector3f>> targets;
-  for (std::size_t i = 0; i < leaves.size(); ++i)
-    targets.push_back(voxelCentroids(i == 0 ? target.points : targets[i - 1], leaves[i]));
+  return leaves;
+}
+
+/// Runs the schedule with targets[i] the target of leaves[i].
+ScheduledMatch runSchedule(const Cloud& source, const std::vector<double>& leaves,
+                           const std::vector<const std::vector<Eigen::Vector3f>*>& targets,
+                           const Pose& guess, const RegistrationOptions& options,
+                           const Progress& progress) {
+  ScheduledMatch out;
+  out.summary.attempted = true;
+  Pose seed = guess;
   const auto stageTarget = [&](double leaf) -> const std::vector<Eigen::Vector3f>& {
-    return targets[static_cast<std::size_t>(std::lower_bound(leaves.begin(), leaves.end(), leaf) -
-                                            leaves.begin())];
+    return *targets[static_cast<std::size_t>(std::lower_bound(leaves.begin(), leaves.end(), leaf) -
+                                             leaves.begin())];
   };
   for (std::size_t s = 0; s < options.schedule.size(); ++s) {
     const MatchStage& stage = options.schedule[s];
@@ -86,6 +88,35 @@ ScheduledMatch matchWithSchedule(const Cloud& source, const Cloud& target, const
   out.summary.target_points = out.result.target_points;
   out.result.iteration_transforms.clear();
   return out;
+}
+
+}  // namespace
+
+ScheduledMatch matchWithSchedule(const Cloud& source, const Cloud& target, const Pose& guess,
+                                 const RegistrationOptions& options, const Progress& progress) {
+  // The stages' targets, finest first, each from the previous one (centroids of centroids):
+  // one pass over the whole target instead of one per stage.
+  const std::vector<double> leaves = stageLeaves(options);
+  std::vector<std::vector<Eigen::Vector3f>> targets;
+  targets.reserve(leaves.size());
+  for (std::size_t i = 0; i < leaves.size(); ++i)
+    targets.push_back(voxelCentroids(i == 0 ? target.points : targets[i - 1], leaves[i]));
+  std::vector<const std::vector<Eigen::Vector3f>*> pointers;
+  for (const auto& t : targets)
+    pointers.push_back(&t);
+  return runSchedule(source, leaves, pointers, guess, options, progress);
+}
+
+ScheduledMatch matchWithSchedule(const Cloud& source, TargetAccumulator& target, const Pose& guess,
+                                 const RegistrationOptions& options, const Progress& progress) {
+  const std::vector<double> leaves = stageLeaves(options);
+  if (target.leaf() <= 0.0 || leaves.front() <= 0.0)
+    return matchWithSchedule(source, target.cloud(), guess, options, progress);
+  StageTargets& stages = target.stageTargets(leaves);
+  std::vector<const std::vector<Eigen::Vector3f>*> pointers;
+  for (std::size_t i = 0; i < leaves.size(); ++i)
+    pointers.push_back(&stages.points(i));
+  return runSchedule(source, leaves, pointers, guess, options, progress);
 }
 
 }  // namespace pvgrid::detail

@@ -23,4 +23,12 @@ struct ScheduledMatch {
 ScheduledMatch matchWithSchedule(const Cloud& source, const Cloud& target, const Pose& guess,
                                  const RegistrationOptions& options, const Progress& progress);
 
+class TargetAccumulator;
+
+/// As above against the accumulator's centroids (target.cloud()), with the stage targets the
+/// accumulator keeps across steps (when its leaf and every stage's are > 0; otherwise made
+/// from target.cloud()).
+ScheduledMatch matchWithSchedule(const Cloud& source, TargetAccumulator& target, const Pose& guess,
+                                 const RegistrationOptions& options, const Progress& progress);
+
 }  // namespace pvgrid::detail

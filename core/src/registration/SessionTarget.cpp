@@ -1,5 +1,8 @@
 #include "SessionTarget.h"
 
+#include "StageTargets.h"
+
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
@@ -74,6 +77,10 @@ std::vector<Eigen::Vector3f> voxelCentroids(const std::vector<Eigen::Vector3f>& 
   return out;
 }
 
+TargetAccumulator::TargetAccumulator(double leaf) : leaf_(leaf) {}
+
+TargetAccumulator::~TargetAccumulator() = default;
+
 void TargetAccumulator::add(const std::vector<Eigen::Vector3f>& points) {
   if (leaf_ <= 0.0) {
     raw_.insert(raw_.end(), points.begin(), points.end());
@@ -87,11 +94,36 @@ void TargetAccumulator::add(const std::vector<Eigen::Vector3f>& points) {
     if (inserted) {
       sums_.push_back(p.cast<double>());
       counts_.push_back(1);
+      is_pending_.push_back(0);
     } else {
       sums_[it->second] += p.cast<double>();
       ++counts_[it->second];
     }
+    if (stages_ && !is_pending_[it->second]) {
+      is_pending_[it->second] = 1;
+      pending_.push_back(static_cast<std::uint32_t>(it->second));
+    }
   }
+}
+
+StageTargets& TargetAccumulator::stageTargets(const std::vector<double>& leaves) {
+  if (!stages_ || stages_->leaves() != leaves) {
+    stages_ = std::make_unique<StageTargets>(leaves);
+    pending_.clear();
+    std::fill(is_pending_.begin(), is_pending_.end(), std::uint8_t{0});
+    for (std::size_t i = 0; i < sums_.size(); ++i)
+      stages_->set(static_cast<std::uint32_t>(i), (sums_[i] / counts_[i]).cast<float>());
+  } else {
+    // In id order: voxels appear in the order voxelCentroids would meet them.
+    std::sort(pending_.begin(), pending_.end());
+    for (const std::uint32_t i : pending_) {
+      is_pending_[i] = 0;
+      stages_->set(i, (sums_[i] / counts_[i]).cast<float>());
+    }
+    pending_.clear();
+  }
+  stages_->commit();
+  return *stages_;
 }
 
 void TargetAccumulator::clear() {
@@ -99,6 +131,9 @@ void TargetAccumulator::clear() {
   sums_.clear();
   counts_.clear();
   raw_.clear();
+  pending_.clear();
+  is_pending_.clear();
+  stages_.reset();
 }
 
 Cloud TargetAccumulator::cloud() const {

@@ -3,6 +3,7 @@
 // of the previous stops, kept as one centroid per voxel of target_leaf_size, and the source
 // cloud of a stop (its Hit points, cut to match_max_range).
 
+#include <memory>
 #include <unordered_map>
 #include <vector>
 
@@ -12,6 +13,8 @@
 #include "pvgrid/sweep/Cloud.h"
 
 namespace pvgrid::detail {
+
+class StageTargets;
 
 /// The Hit points of `cloud` with their distance from the beam's origin at most `max_range`
 /// (0 = all), as a cloud of hits.
@@ -25,7 +28,8 @@ std::vector<Eigen::Vector3f> voxelCentroids(const std::vector<Eigen::Vector3f>& 
 class TargetAccumulator {
  public:
   /// Voxels of `leaf` metres (<= 0: every point is kept).
-  explicit TargetAccumulator(double leaf = 0.02) : leaf_(leaf) {}
+  explicit TargetAccumulator(double leaf = 0.02);
+  ~TargetAccumulator();
   /// Adds points (world frame).
   void add(const std::vector<Eigen::Vector3f>& points);
   /// Forgets everything.
@@ -34,6 +38,12 @@ class TargetAccumulator {
   Cloud cloud() const;
   /// Number of voxels.
   std::size_t size() const { return sums_.size(); }
+  /// The leaf (<= 0: every point is kept).
+  double leaf() const { return leaf_; }
+  /// The matching targets of `leaves` (ascending, unique, all > 0; needs leaf() > 0): one
+  /// centroid per voxel of each leaf of the next finer one's centroids, the finest of the
+  /// centroids of cloud(). Kept across calls and updated where add() changed the centroids.
+  StageTargets& stageTargets(const std::vector<double>& leaves);
 
  private:
   double leaf_;
@@ -41,6 +51,10 @@ class TargetAccumulator {
   std::vector<Eigen::Vector3d> sums_;
   std::vector<int> counts_;
   std::vector<Eigen::Vector3f> raw_;  // leaf <= 0
+  // Centroids changed since the stage targets were last updated.
+  std::vector<std::uint32_t> pending_;
+  std::vector<std::uint8_t> is_pending_;
+  std::unique_ptr<StageTargets> stages_;
 };
 
 }  // namespace pvgrid::detail
