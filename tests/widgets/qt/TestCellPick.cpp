@@ -8,11 +8,11 @@
 
 #include <memory>
 
+#include "SampleDataset.h"
 #include "TestData.h"
 #include "pvgrid/analysis/DenseVolume.h"
 #include "pvgrid/analysis/Gradient.h"
 #include "pvgrid/analysis/GradientArrows.h"
-#include "pvgrid/io/DatasetReader.h"
 #include "pvgrid/map/CellHistory.h"
 #include "pvgrid/map/MapFiles.h"
 #include "pvgrid/map/VoxelGrid.h"
@@ -104,9 +104,6 @@ class TestCellPick : public QObject {
 
  private slots:
   void initTestCase() {
-    Dataset dataset = loadDataset(test::sourcePath("sample_data/box-room"));
-    QVERIFY(dataset.stops.size() > kStops);
-    dataset.stops.resize(kStops);
     session_ = std::make_unique<WorkbenchSession>();
     RegistrationOptions options;
     options.occupancy.resolution = 0.10;
@@ -124,7 +121,7 @@ class TestCellPick : public QObject {
     QVERIFY(QTest::qWaitForWindowExposed(views_.get()));
     QElapsedTimer timer;
     timer.start();
-    session_->setDataset(std::make_shared<const Dataset>(std::move(dataset)), "box-room");
+    session_->setDataset(test::sampleDatasetPrefix(kStops), "box-room");
     session_->runner().waitForFinished();
     QCoreApplication::processEvents();
     qInfo("registered %d stops in %lld ms", kStops, static_cast<long long>(timer.elapsed()));

@@ -9,9 +9,9 @@
 #include <cmath>
 #include <memory>
 
+#include "SampleDataset.h"
 #include "TestData.h"
 #include "pvgrid/Units.h"
-#include "pvgrid/io/DatasetReader.h"
 #include "pvgrid/pose/PoseDegrees.h"
 #include "pvgrid/registration/StepRecord.h"
 #include "pvgrid/widgets/PlotsPanel.h"
@@ -67,9 +67,6 @@ class TestPosesPlots : public QObject {
 
  private slots:
   void initTestCase() {
-    Dataset dataset = loadDataset(test::sourcePath("sample_data/box-room"));
-    QVERIFY(dataset.stops.size() > kStops);
-    dataset.stops.resize(kStops);
     session_ = std::make_unique<WorkbenchSession>();
     session_->setRegistrationOptions(testOptions());
     poses_ = std::make_unique<PosesPanel>(*session_);
@@ -81,7 +78,7 @@ class TestPosesPlots : public QObject {
     QVERIFY(QTest::qWaitForWindowExposed(plots_.get()));
     QElapsedTimer timer;
     timer.start();
-    session_->setDataset(std::make_shared<const Dataset>(std::move(dataset)), "box-room");
+    session_->setDataset(test::sampleDatasetPrefix(kStops), "box-room");
     session_->runner().waitForFinished();
     qInfo("registered %d stops in %lld ms", kStops, static_cast<long long>(timer.elapsed()));
     QCOMPARE(session_->completedSteps(), kStops);
