@@ -15,6 +15,7 @@
 
 #include "Commands.h"
 #include "MapInput.h"
+#include "MatcherArgs.h"
 #include "SessionJson.h"
 #include "TerminalProgress.h"
 #include "pvgrid/Error.h"
@@ -121,9 +122,10 @@ int runBuild(const ParsedArgs& args) {
     OccupancyOptions session_occupancy = options;
     if (!args.value("mode"))
       session_occupancy.mode = OccupancyMode::Relaxed;
-    session =
-        std::make_unique<RegistrationSession>(std::make_shared<const Dataset>(dataset),
-                                              registrationOptionsOf(*filter, session_occupancy));
+    RegistrationOptions session_options = registrationOptionsOf(*filter, session_occupancy);
+    applyMatcherArgs(args, session_options.matcher);
+    session = std::make_unique<RegistrationSession>(std::make_shared<const Dataset>(dataset),
+                                                    session_options);
   }
 
   VoxelGrid grid(options);
@@ -262,6 +264,8 @@ Command buildCommand() {
                 "estimate the poses by registration: rbf, brf, odometry or matching (relaxed "
                 "mode unless --mode crisp)"},
                {"json", "", "print one JSON object per stop and a final one"}};
+  for (OptionSpec& o : matcherOptionSpecs())  // with --filter
+    c.options.push_back(std::move(o));
   c.min_positional = 1;
   c.max_positional = 1;
   c.run = runBuild;

@@ -12,6 +12,7 @@ add_executable(pvgrid
   InputMap.cpp
   MapInfo.cpp
   MapInput.cpp
+  MatcherArgs.cpp
   RegisterCommand.cpp
   RenderCommand.cpp
   RenderInput.cpp

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "Commands.h"
+#include "MatcherArgs.h"
 #include "SessionJson.h"
 #include "TerminalProgress.h"
 #include "pvgrid/Error.h"
@@ -41,8 +42,10 @@ int runEval(const ParsedArgs& args) {
   if (const auto r = args.number("resolution"))
     occupancy.resolution = *r;
   std::vector<RegistrationOptions> options;
-  for (const std::string& f : filters)
+  for (const std::string& f : filters) {
     options.push_back(registrationOptionsOf(f, occupancy));  // validates every name first
+    applyMatcherArgs(args, options.back().matcher);
+  }
 
   TerminalProgress progress;
   const auto dataset = std::make_shared<const Dataset>(loadDataset(input, progress));
@@ -114,6 +117,8 @@ Command evalCommand() {
                {"report", "DIR", "folder to write the report into (created); required"},
                {"resolution", "R", "cell edge in metres (default 0.05)"},
                {"json", "", "print the per-stop JSON objects and a final one"}};
+  for (OptionSpec& o : matcherOptionSpecs())
+    c.options.push_back(std::move(o));
   c.min_positional = 1;
   c.max_positional = 1;
   c.run = runEval;

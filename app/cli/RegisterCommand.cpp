@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "Commands.h"
+#include "MatcherArgs.h"
 #include "pvgrid/Error.h"
 #include "pvgrid/Units.h"
 #include "pvgrid/io/DatasetReader.h"
@@ -103,6 +104,7 @@ nlohmann::ordered_json resultJson(const MatchResult& r, const ScanMatcherOptions
   for (int i = 0; i < 36; ++i)
     j["covariance"].push_back(r.covariance(i / 6, i % 6));
   j["method"] = matchMethodName(options.method);
+  j["solver"] = matchSolverName(options.solver);
   j["source_points"] = r.source_points;
   j["target_points"] = r.target_points;
   return j;
@@ -134,8 +136,7 @@ void printText(const MatchResult& r) {
 
 int runRegister(const ParsedArgs& args) {
   ScanMatcherOptions options;
-  if (auto method = args.value("method"))
-    options.method = parseMatchMethod(*method);
+  applyMatcherArgs(args, options);
   if (auto d = args.number("max-distance"))
     options.max_correspondence_distance = *d;
   if (auto leaf = args.number("leaf"))
@@ -164,7 +165,9 @@ Command registerCommand() {
   Command c;
   c.name = "register";
   c.summary = "align two clouds (GICP / ICP): transform source into target, fitness, convergence";
-  c.usage = "SOURCE TARGET [--init T] [--method M] [--max-distance D] [--leaf L] [--json]";
+  c.usage =
+      "SOURCE TARGET [--init T] [--method M] [--max-distance D] [--leaf L] [--max-iterations N] "
+      "[--solver S] [--json]";
   c.description =
       "SOURCE and TARGET are any input 'pvgrid info' reads (stop 0 is used) or a 3DTK scanNNN.3d\n"
       "file. Only Hit points are matched, after voxel downsampling (--leaf, default 0.05 m).\n"
@@ -179,11 +182,12 @@ Command registerCommand() {
       {"init", "T",
        "initial guess: 16 comma-separated numbers (row-major 4x4) or x,y,z,roll,pitch,yaw "
        "(metres, degrees; R = Rz(yaw) Ry(pitch) Rx(roll))"},
-      {"method", "M", "gicp (default), point-to-plane or point-to-point"},
       {"max-distance", "D", "maximum correspondence distance in metres (default 0.5)"},
       {"leaf", "L", "voxel downsampling leaf size in metres, 0 = none (default 0.05)"},
       {"max-iterations", "N", "iteration limit (default 50); reaching it means not converged"},
       {"json", "", "print one JSON object instead of text"}};
+  for (OptionSpec& o : matcherOptionSpecs())
+    c.options.push_back(std::move(o));
   c.min_positional = 2;
   c.max_positional = 2;
   c.run = runRegister;

@@ -88,6 +88,7 @@ function(pvgrid_add_cli_test)
 endfunction()
 
 pvgrid_add_cli_test(NAME test_app_info SOURCES TestInfoCommand.cpp)
+pvgrid_add_cli_test(NAME test_app_register SOURCES TestRegisterCommand.cpp)
 
 # pvgrid build / bench / info on maps (bench needs liboctomap).
 if(PVGRID_WITH_OCTOMAP)

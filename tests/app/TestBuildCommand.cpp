@@ -126,7 +126,7 @@ class TestBuildCommand : public QObject {
            {"resolution", "points", "pvgrid_ms", "octomap_ms", "speedup", "ray_steps_per_s",
             "pvgrid_occupied", "octomap_occupied", "pvgrid_free", "octomap_free", "agreement",
             "pvgrid_bytes", "octomap_bytes", "threads", "ray_steps", "pvgrid_cpu_ms",
-            "octomap_cpu_ms", "input"}) {
+            "octomap_cpu_ms", "core_scaling", "input"}) {
         QVERIFY2(j.contains(key), key);
       }
       QCOMPARE(j["agreement"].toDouble(), 1.0);

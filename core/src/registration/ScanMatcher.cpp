@@ -61,6 +61,24 @@ MatchMethod parseMatchMethod(const std::string& name) {
                         "' (expected gicp, point-to-plane or point-to-point)");
 }
 
+const char* matchSolverName(MatchSolver solver) {
+  switch (solver) {
+    case MatchSolver::GaussNewton:
+      return "gauss-newton";
+    case MatchSolver::Pcl:
+      return "pcl";
+  }
+  return "?";
+}
+
+MatchSolver parseMatchSolver(const std::string& name) {
+  for (MatchSolver s : {MatchSolver::GaussNewton, MatchSolver::Pcl}) {
+    if (name == matchSolverName(s))
+      return s;
+  }
+  throw InvalidArgument("unknown match solver '" + name + "' (expected gauss-newton or pcl)");
+}
+
 MatchResult matchClouds(const Cloud& source, const Cloud& target, const Pose& initial_guess,
                         const ScanMatcherOptions& options) {
   validate(options);

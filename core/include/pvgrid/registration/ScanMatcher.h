@@ -34,6 +34,11 @@ enum class MatchSolver {
   Pcl,
 };
 
+/// "gauss-newton" or "pcl".
+const char* matchSolverName(MatchSolver solver);
+/// Parses a matchSolverName; throws InvalidArgument for anything else.
+MatchSolver parseMatchSolver(const std::string& name);
+
 /// "gicp", "point-to-plane" or "point-to-point".
 const char* matchMethodName(MatchMethod method);
 /// Parses a matchMethodName; throws InvalidArgument for anything else.
