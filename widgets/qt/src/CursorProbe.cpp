@@ -16,7 +16,10 @@ namespace pvgrid::widgets {
 struct CursorProbe::Private {
   /// One watched view: VTK's widget inside it (where the mouse events arrive) and its name.
   struct Watched {
-    QPointer<SceneView> view;
+    /// The SceneView, held as a QWidget: a QPointer<SceneView> downcasts on every read, also
+    /// while the view is being destroyed (its children's ChildRemoved events pass the filter
+    /// then; UBSan reports the downcast).
+    QPointer<QWidget> view;
     QPointer<QWidget> target;
     QString name;
   };
@@ -47,13 +50,15 @@ void CursorProbe::watch(SceneView& view, const QString& name) {
 }
 
 bool CursorProbe::eventFilter(QObject* watched, QEvent* event) {
+  if (event->type() != QEvent::MouseMove && event->type() != QEvent::Leave)
+    return false;
   for (const auto& w : d_->views) {
     if (w.target != watched || !w.view)
       continue;
     if (event->type() == QEvent::MouseMove) {
       const QPoint pixel = w.target->mapTo(w.view, static_cast<QMouseEvent*>(event)->pos());
-      report(surfacePointAt(*w.view, pixel), w.name);
-    } else if (event->type() == QEvent::Leave) {
+      report(surfacePointAt(*static_cast<SceneView*>(w.view.data()), pixel), w.name);
+    } else {
       report(std::nullopt, w.name);
     }
   }
@@ -63,7 +68,7 @@ bool CursorProbe::eventFilter(QObject* watched, QEvent* event) {
 std::optional<Eigen::Vector3d> CursorProbe::probe(SceneView& view, const QPoint& view_pixel) {
   QString name;
   for (const auto& w : d_->views) {
-    if (w.view == &view)
+    if (w.view.data() == static_cast<QWidget*>(&view))
       name = w.name;
   }
   const std::optional<Eigen::Vector3d> position = surfacePointAt(view, view_pixel);

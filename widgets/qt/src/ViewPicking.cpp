@@ -160,6 +160,8 @@ ClickWatcher::~ClickWatcher() {
 }
 
 bool ClickWatcher::eventFilter(QObject* watched, QEvent* event) {
+  if (event->type() != QEvent::MouseButtonPress && event->type() != QEvent::MouseButtonRelease)
+    return false;
   if (watched != d_->target || !view_)
     return false;
   if (event->type() == QEvent::MouseButtonPress) {

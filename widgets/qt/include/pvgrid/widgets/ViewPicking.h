@@ -7,6 +7,7 @@
 #include <QObject>
 #include <QPoint>
 #include <QPointer>
+#include <QWidget>
 
 #include <functional>
 #include <memory>
@@ -74,7 +75,9 @@ class ClickWatcher : public QObject {
 
  private:
   struct Private;
-  QPointer<SceneView> view_;
+  /// The view as a QWidget: a QPointer<SceneView> would downcast on every read, also while the
+  /// view is being destroyed (the filter still sees its children's events then).
+  QPointer<QWidget> view_;
   std::unique_ptr<Private> d_;
 };
 
