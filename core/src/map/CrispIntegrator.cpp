@@ -15,57 +15,13 @@
 #include "Dda.h"
 #include "NearFieldMarks.h"
 #include "Parallel.h"
+#include "RayMarks.h"
 #include "SweepMarks.h"
 #include "pvgrid/map/VoxelGrid.h"
 #include "pvgrid/sweep/Cloud.h"
 
 namespace pvgrid {
 namespace {
-
-/// Beams per chunk handed to a thread (a few hundred microseconds of ray casting).
-constexpr std::size_t kBeamChunk = 2048;
-
-/// Traces one ray: cells near the sensor are marked in the dense near-field bitmap, the others
-/// are stored in `buffer` (the DDA loop makes no calls, so its doubles stay in registers) and
-/// then marked in the hashed blocks, looking a block up only when the ray enters it.
-long traceAndMark(const Eigen::Vector3f& origin, const Eigen::Vector3f& end, double resolution,
-                  double inv_resolution, std::vector<VoxelKey>& buffer,
-                  detail::NearFieldMarks& near, detail::SweepMarks& marks) {
-  VoxelKey a;
-  VoxelKey b;
-  if (!detail::keyOfChecked(origin, inv_resolution, a) ||
-      !detail::keyOfChecked(end, inv_resolution, b)) {
-    return -1;
-  }
-  // The DDA visits at most one cell per unit of Manhattan distance, plus the origin's cell.
-  const std::size_t bound = std::size_t(std::abs(long(b.x) - a.x)) +
-                            std::size_t(std::abs(long(b.y) - a.y)) +
-                            std::size_t(std::abs(long(b.z) - a.z)) + 1;
-  if (buffer.size() < bound)
-    buffer.resize(2 * bound);
-  VoxelKey* out = buffer.data();
-  const detail::NearFieldMarks::Cursor cursor = near.cursor();
-  const long visited = detail::traceFreeCells(origin, end, resolution, inv_resolution,
-                                              std::numeric_limits<double>::infinity(),
-                                              [&out, cursor](const VoxelKey& key, bool) {
-                                                if (!cursor.mark(key))
-                                                  *out++ = key;
-                                              });
-  const long far = out - buffer.data();
-  BlockKey current{0, 0, 0};
-  std::uint64_t* words = nullptr;
-  for (long i = 0; i < far; ++i) {
-    const VoxelKey& key = buffer[i];
-    const BlockKey block = blockKeyOf(key);
-    if (words == nullptr || block != current) {
-      words = marks.at(block).miss.words;
-      current = block;
-    }
-    const int offset = cellOffsetInBlock(key);
-    words[offset >> 6] |= std::uint64_t(1) << (offset & 63);
-  }
-  return visited;
-}
 
 /// Casts the beams of the chunks this thread takes from `queue` into `marks`; adds ray steps
 /// and skipped beams. The near-field cube is centred on the sweep's first origin (a sweep's
@@ -78,14 +34,9 @@ void castBeams(const Cloud& cloud, detail::ChunkQueue& queue, const OccupancyOpt
   double no_return_length = options.no_return_free_length;
   if (max_range > 0.0)
     no_return_length = std::min(no_return_length, max_range);
+  constexpr double kNoStop = std::numeric_limits<double>::infinity();
   std::vector<VoxelKey> buffer(4096);
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
-    VoxelKey center;
-    if (detail::keyOfChecked(cloud.origins[i], inv_resolution, center)) {
-      near.center(center);
-      break;
-    }
-  }
+  detail::centerOnFirstOrigin(cloud, inv_resolution, near);
   std::size_t begin = 0;
   std::size_t end = 0;
   while (queue.next(begin, end)) {
@@ -95,18 +46,21 @@ void castBeams(const Cloud& cloud, detail::ChunkQueue& queue, const OccupancyOpt
       long visited = 0;
       if (cloud.kinds[i] == BeamKind::Hit) {
         if (max_range < 0.0 || detail::octomapNorm(point - origin) <= max_range) {
-          visited = traceAndMark(origin, point, resolution, inv_resolution, buffer, near, marks);
+          visited = detail::traceAndMark(origin, point, resolution, inv_resolution, kNoStop, buffer,
+                                         near, marks);
           VoxelKey key;
           if (detail::keyOfChecked(point, inv_resolution, key)) {
             marks.at(blockKeyOf(key)).hit.set(cellOffsetInBlock(key));
           }
         } else {
           const Eigen::Vector3f cut = detail::cutRay(origin, point, max_range);
-          visited = traceAndMark(origin, cut, resolution, inv_resolution, buffer, near, marks);
+          visited = detail::traceAndMark(origin, cut, resolution, inv_resolution, kNoStop, buffer,
+                                         near, marks);
         }
       } else if (cloud.kinds[i] == BeamKind::NoReturn && no_return_length > 0.0) {
         const Eigen::Vector3f cut = detail::cutRay(origin, point, no_return_length);
-        visited = traceAndMark(origin, cut, resolution, inv_resolution, buffer, near, marks);
+        visited = detail::traceAndMark(origin, cut, resolution, inv_resolution, kNoStop, buffer,
+                                       near, marks);
       }
       if (visited < 0) {
         ++skipped;
@@ -130,7 +84,7 @@ IntegrationStats VoxelGrid::integrateCrisp(const Cloud& cloud, int stop) {
   std::vector<std::size_t> skipped(threads, 0);
   // Chunks of consecutive beams, taken on demand: the halves of a sweep can differ several
   // times in ray length (near walls on one side, open space on the other).
-  detail::ChunkQueue queue(cloud.size(), kBeamChunk);
+  detail::ChunkQueue queue(cloud.size(), detail::kBeamChunk);
   detail::runParallel(threads, [&](int t) {
     castBeams(cloud, queue, options_, inv_resolution_, scratch_->near[t], scratch_->marks[t],
               steps[t], skipped[t]);

@@ -18,6 +18,7 @@
 #include "Dda.h"
 #include "NearFieldMarks.h"
 #include "Parallel.h"
+#include "RayMarks.h"
 #include "SweepMarks.h"
 #include "pvgrid/map/VoxelGrid.h"
 #include "pvgrid/sweep/Cloud.h"
@@ -30,51 +31,6 @@ namespace {
 constexpr float kMinWeight = 1e-3f;
 /// Most cells per axis a hit is spread over (bounds the work of a very wide Gaussian).
 constexpr int kMaxSpreadCells = 64;
-
-/// Beams per chunk handed to a thread (a few hundred microseconds of ray casting).
-constexpr std::size_t kBeamChunk = 2048;
-
-/// Traces the free cells of one ray up to `stop` (as traceFreeCells): cells near the sensor
-/// are marked in the dense near-field bitmap, the others are stored in `buffer` (the DDA loop
-/// makes no calls) and then marked in the hashed blocks, looking a block up only when the ray
-/// enters it. The same marks as marking every cell in `marks` directly.
-long traceAndMark(const Eigen::Vector3f& origin, const Eigen::Vector3f& end, double resolution,
-                  double inv_resolution, double stop, std::vector<VoxelKey>& buffer,
-                  detail::NearFieldMarks& near, detail::SweepMarks& marks) {
-  VoxelKey a;
-  VoxelKey b;
-  if (!detail::keyOfChecked(origin, inv_resolution, a) ||
-      !detail::keyOfChecked(end, inv_resolution, b)) {
-    return -1;
-  }
-  // The DDA visits at most one cell per unit of Manhattan distance, plus the origin's cell.
-  const std::size_t bound = std::size_t(std::abs(long(b.x) - a.x)) +
-                            std::size_t(std::abs(long(b.y) - a.y)) +
-                            std::size_t(std::abs(long(b.z) - a.z)) + 1;
-  if (buffer.size() < bound)
-    buffer.resize(2 * bound);
-  VoxelKey* out = buffer.data();
-  const detail::NearFieldMarks::Cursor cursor = near.cursor();
-  const long visited = detail::traceFreeCells(origin, end, resolution, inv_resolution, stop,
-                                              [&out, cursor](const VoxelKey& key, bool) {
-                                                if (!cursor.mark(key))
-                                                  *out++ = key;
-                                              });
-  const long far = out - buffer.data();
-  BlockKey current{0, 0, 0};
-  std::uint64_t* words = nullptr;
-  for (long i = 0; i < far; ++i) {
-    const VoxelKey& key = buffer[i];
-    const BlockKey block = blockKeyOf(key);
-    if (words == nullptr || block != current) {
-      words = marks.at(block).miss.words;
-      current = block;
-    }
-    const int offset = cellOffsetInBlock(key);
-    words[offset >> 6] |= std::uint64_t(1) << (offset & 63);
-  }
-  return visited;
-}
 
 /// Per-axis Gaussian masses of the cells [first, first + count) around coordinate `mean`.
 int axisWeights(double mean, double sigma, double resolution, double inv_resolution, double radius,
@@ -147,13 +103,7 @@ void castBeamsRelaxed(const Cloud& cloud, detail::ChunkQueue& queue,
     no_return_length = std::min(no_return_length, max_range);
   const double pose_var = options.sigma_pose * options.sigma_pose;
   std::vector<VoxelKey> buffer(4096);
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
-    VoxelKey center;
-    if (detail::keyOfChecked(cloud.origins[i], inv_resolution, center)) {
-      near.center(center);
-      break;
-    }
-  }
+  detail::centerOnFirstOrigin(cloud, inv_resolution, near);
   std::size_t begin = 0;
   std::size_t end = 0;
   while (queue.next(begin, end)) {
@@ -167,21 +117,21 @@ void castBeamsRelaxed(const Cloud& cloud, detail::ChunkQueue& queue,
           const double range_sigma = sensor.rangeSigma(range);
           const double sigma = std::sqrt(range_sigma * range_sigma + pose_var);
           const double stop = static_cast<float>(range) - options.free_stop_sigmas * sigma;
-          visited =
-              traceAndMark(origin, point, resolution, inv_resolution, stop, buffer, near, marks);
+          visited = detail::traceAndMark(origin, point, resolution, inv_resolution, stop, buffer,
+                                         near, marks);
           VoxelKey key;
           if (detail::keyOfChecked(point, inv_resolution, key) && sigma > 0.0) {
             spreadHit(point, sigma, options, inv_resolution, marks);
           }
         } else {
           const Eigen::Vector3f cut = detail::cutRay(origin, point, max_range);
-          visited =
-              traceAndMark(origin, cut, resolution, inv_resolution, kNoStop, buffer, near, marks);
+          visited = detail::traceAndMark(origin, cut, resolution, inv_resolution, kNoStop, buffer,
+                                         near, marks);
         }
       } else if (cloud.kinds[i] == BeamKind::NoReturn && no_return_length > 0.0) {
         const Eigen::Vector3f cut = detail::cutRay(origin, point, no_return_length);
-        visited =
-            traceAndMark(origin, cut, resolution, inv_resolution, kNoStop, buffer, near, marks);
+        visited = detail::traceAndMark(origin, cut, resolution, inv_resolution, kNoStop, buffer,
+                                       near, marks);
       }
       if (visited < 0) {
         ++skipped;
@@ -207,7 +157,7 @@ IntegrationStats VoxelGrid::integrateRelaxed(const Cloud& cloud, int stop,
   std::vector<std::size_t> skipped(threads, 0);
   // Chunks of consecutive beams, taken on demand; marks are ORs and weights maxima, so the
   // result does not depend on which thread cast which beam.
-  detail::ChunkQueue queue(cloud.size(), kBeamChunk);
+  detail::ChunkQueue queue(cloud.size(), detail::kBeamChunk);
   detail::runParallel(threads, [&](int t) {
     castBeamsRelaxed(cloud, queue, options_, sensor, inv_resolution_, scratch_->near[t],
                      scratch_->marks[t], steps[t], skipped[t]);
