@@ -122,14 +122,18 @@ DenseVolume exportDenseVolume(const VoxelGrid& grid, const Aabb& region,
                               const DenseExportOptions& options) {
   if (region.isEmpty())
     return {};
-  const double inv = 1.0 / grid.resolution();
+  return exportDenseVolume(grid, cellBoxOf(region, grid.resolution()), options);
+}
+
+CellBox cellBoxOf(const Aabb& region, double resolution) {
+  const double inv = 1.0 / resolution;
   CellBox box;
   for (int a = 0; a < 3; ++a) {
     if (!cellIndexChecked(region.min[a], inv, box.min[a]) ||
         !cellIndexChecked(region.max[a], inv, box.max[a]))
       throw InvalidArgument("dense volume: region leaves the grid's index range");
   }
-  return exportDenseVolume(grid, box, options);
+  return box;
 }
 
 DenseVolume exportObservedVolume(const VoxelGrid& grid, const DenseExportOptions& options) {

@@ -47,13 +47,7 @@ constexpr std::int32_t kGradientSlabCells = 16;
 /// by the allocator) instead of the whole box's, whose fresh pages cost more than the
 /// differences.
 void gradientOfRegion(const VoxelGrid& grid, const Aabb& region) {
-  const double inv = 1.0 / grid.resolution();
-  CellBox box;
-  for (int a = 0; a < 3; ++a) {
-    if (!cellIndexChecked(region.min[a], inv, box.min[a]) ||
-        !cellIndexChecked(region.max[a], inv, box.max[a]))
-      throw InvalidArgument("dense volume: region leaves the grid's index range");
-  }
+  const CellBox box = cellBoxOf(region, grid.resolution());
   if (box.isEmpty() || box.min.y > box.max.y || box.min.z > box.max.z)
     return;
   for (std::int32_t z = box.min.z; z <= box.max.z; z += kGradientSlabCells) {

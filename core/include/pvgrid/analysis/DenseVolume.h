@@ -57,6 +57,10 @@ DenseVolume exportDenseVolume(const VoxelGrid& grid, const Aabb& region,
 /// The cells of grid.bounds() (every observed cell), padded.
 DenseVolume exportObservedVolume(const VoxelGrid& grid, const DenseExportOptions& options = {});
 
+/// The cells overlapping the metric box `region` (from keyOf(min) to keyOf(max), not padded).
+/// Throws InvalidArgument when a corner leaves the grid's index range.
+CellBox cellBoxOf(const Aabb& region, double resolution);
+
 /// The metric box covered by the cells of `box` (cell faces, not centres); empty when box is.
 Aabb metricBoundsOf(const CellBox& box, double resolution);
 
