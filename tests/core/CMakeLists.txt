@@ -22,7 +22,7 @@ endif()
 if(PVGRID_WITH_OCTOMAP)
   pvgrid_add_qtest(NAME test_core_map
     SOURCES map/MapTestMain.cpp map/TestOccupancy.cpp map/TestRayCast.cpp map/TestRelaxed.cpp
-            map/TestRealScans.cpp map/TestSetBlock.cpp map/TestCellHistory.cpp
+            map/TestRealScans.cpp map/TestSetBlock.cpp map/TestBlock.cpp map/TestCellHistory.cpp
             map/TestCoarsen.cpp
     LIBS pvgrid::core)
   target_include_directories(test_core_map SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})

@@ -6,19 +6,38 @@
 
 namespace pvgrid {
 
-void Block::reserve(int cells, detail::CellArrayPool& pool) {
-  if (cells <= capacity_)
+void Block::copyValues(float* out) const {
+  if (raw_) {
+    std::copy(data_, data_ + count_, out);
     return;
-  // Grow in steps of 16 cells (64 bytes): little slack, and the pool recycles outgrown arrays.
-  constexpr int kGranule = detail::CellArrayPool::kGranule;
-  const int granules = (std::min(kBlockCells, cells) + kGranule - 1) / kGranule;
-  float* values = pool.allocate(granules);
-  if (values_ != nullptr) {
-    std::copy(values_, values_ + count_, values);
-    pool.release(values_, capacity_ / kGranule);
   }
-  values_ = values;
+  const std::uint8_t* c = codes();
+  for (int i = 0; i < count_; ++i)
+    out[i] = data_[c[i]];
+}
+
+void Block::reserve(int floats, int keep, detail::CellArrayPool& pool) {
+  if (floats <= capacity_)
+    return;
+  // Grow in steps of 16 floats (64 bytes): little slack, and the pool recycles outgrown arrays.
+  constexpr int kGranule = detail::CellArrayPool::kGranule;
+  const int granules = (std::min(kBlockCells, floats) + kGranule - 1) / kGranule;
+  float* data = pool.allocate(granules);
+  if (data_ != nullptr) {
+    std::copy(data_, data_ + keep, data);
+    pool.release(data_, capacity_ / kGranule);
+  }
+  data_ = data;
   capacity_ = static_cast<std::uint16_t>(granules * kGranule);
+}
+
+void Block::makeRaw(detail::CellArrayPool& pool) {
+  float values[kBlockCells];
+  copyValues(values);
+  reserve(count_, 0, pool);
+  std::copy(values, values + count_, data_);
+  raw_ = true;
+  palette_size_ = 0;
 }
 
 void Block::refreshPrefix() {

@@ -71,10 +71,12 @@ void writeBlock(const Block& block, ChecksummedWriter& out) {
   for (int w = 0; w < kMaskWords; ++w)
     detail::putU64(fixed + 12 + 8 * w, block.observed().words[w]);
   out.write(fixed, sizeof fixed);
+  float logodds[kBlockCells];
+  block.copyValues(logodds);
   unsigned char values[4 * kBlockCells];
   const int n = block.observedCount();
   for (int i = 0; i < n; ++i)
-    detail::putF32(values + 4 * i, block.values()[i]);
+    detail::putF32(values + 4 * i, logodds[i]);
   out.write(values, 4 * static_cast<std::size_t>(n));
 }
 

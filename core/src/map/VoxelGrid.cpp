@@ -197,10 +197,9 @@ CellCounts VoxelGrid::counts() const {
   CellCounts c;
   const float limit = occupied_log_odds_;
   for (const Block& block : blocks_) {
-    const float* v = block.values();
     std::size_t occupied = 0;
     for (int i = 0; i < block.observedCount(); ++i)
-      occupied += v[i] > limit ? 1 : 0;
+      occupied += block.valueAtRank(i) > limit ? 1 : 0;
     c.occupied += occupied;
     c.free += static_cast<std::size_t>(block.observedCount()) - occupied;
   }

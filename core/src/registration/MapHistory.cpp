@@ -17,15 +17,19 @@ bool sameContent(const Block& block, const BlockSnapshot& snapshot) {
   if (std::memcmp(block.observed().words, snapshot.observed.words, sizeof(BlockMask::words)) != 0)
     return false;
   const auto n = static_cast<std::size_t>(block.observedCount());
-  return n == snapshot.values.size() &&
-         std::memcmp(block.values(), snapshot.values.data(), n * sizeof(float)) == 0;
+  if (n != snapshot.values.size())
+    return false;
+  float values[kBlockCells];
+  block.copyValues(values);
+  return std::memcmp(values, snapshot.values.data(), n * sizeof(float)) == 0;
 }
 
 BlockSnapshot snapshotOf(const Block& block) {
   BlockSnapshot s;
   s.key = block.key();
   s.observed = block.observed();
-  s.values.assign(block.values(), block.values() + block.observedCount());
+  s.values.resize(static_cast<std::size_t>(block.observedCount()));
+  block.copyValues(s.values.data());
   return s;
 }
 

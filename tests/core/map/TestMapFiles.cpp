@@ -80,7 +80,11 @@ std::string gridDifference(const VoxelGrid& a, const VoxelGrid& b) {
       return "block " + std::to_string(i) + " has another key";
     if (std::memcmp(p.observed().words, q.observed().words, sizeof p.observed().words) != 0)
       return "block " + std::to_string(i) + " has another observed mask";
-    if (std::memcmp(p.values(), q.values(), sizeof(float) * p.observedCount()) != 0)
+    float pv[kBlockCells];
+    float qv[kBlockCells];
+    p.copyValues(pv);
+    q.copyValues(qv);
+    if (std::memcmp(pv, qv, sizeof(float) * p.observedCount()) != 0)
       return "block " + std::to_string(i) + " has other log-odds bits";
   }
   return {};

@@ -1,5 +1,7 @@
 #include <QtTest>
 
+#include <algorithm>
+
 #include <octomap/OcTree.h>
 
 #include "MapTestMain.h"
@@ -70,6 +72,30 @@ class TestRealScans : public QObject {
     qInfo("0.20 m, 2 sweeps: same state %zu of %zu, bitwise equal log-odds %zu", a.same_state,
           a.union_cells, a.same_log_odds);
     QCOMPARE(a.same_log_odds, a.union_cells);
+  }
+  void crispMapKeepsEveryBlockInPaletteMode() {
+    // Crisp log-odds are clamped sums of two constants: a few distinct values per block, so no
+    // block of a crisp map falls back to one float per cell, and cells take about a byte.
+    Cloud shifted = scan000();
+    for (std::size_t i = 0; i < shifted.size(); ++i) {
+      shifted.points[i] += Eigen::Vector3f(0.08f, 0.05f, 0.0f);
+      shifted.origins[i] += Eigen::Vector3f(0.08f, 0.05f, 0.0f);
+    }
+    VoxelGrid grid(crispAt(0.05, 2));
+    grid.integrate(scan000(), 0);
+    grid.integrate(shifted, 1);
+    std::size_t cells = 0;
+    int largest_palette = 0;
+    for (const Block& block : grid.blocks()) {
+      QVERIFY(!block.storesRawValues());
+      largest_palette = std::max(largest_palette, block.paletteSize());
+      cells += static_cast<std::size_t>(block.observedCount());
+    }
+    const double bytes_per_cell = static_cast<double>(grid.memoryBytes()) / cells;
+    qInfo("0.05 m, 2 sweeps: %zu cells, %.2f bytes per cell, largest palette %d", cells,
+          bytes_per_cell, largest_palette);
+    QVERIFY(largest_palette <= 16);
+    QVERIFY(bytes_per_cell < 3.0);
   }
   void threadCountDoesNotChangeTheResult() {
     VoxelGrid one(crispAt(0.05, 1));

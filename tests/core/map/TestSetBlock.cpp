@@ -84,8 +84,11 @@ class TestSetBlock : public QObject {
     built.integrate(cloud, 0);
     built.integrate(cloud, 1);
     VoxelGrid copy(o);
-    for (const Block& block : built.blocks())
-      copy.setBlock(block.key(), block.observed(), block.values());
+    for (const Block& block : built.blocks()) {
+      float values[kBlockCells];
+      block.copyValues(values);
+      copy.setBlock(block.key(), block.observed(), values);
+    }
     copy.setSweepCount(built.sweepCount());
     QVERIFY(test::sameCells(built, copy));
     QCOMPARE(copy.blockCount(), built.blockCount());
