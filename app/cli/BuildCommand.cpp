@@ -251,7 +251,8 @@ Command buildCommand() {
       "pose ([x, y, z, roll, pitch, yaw], metres and degrees, R = Rz(yaw) Ry(pitch) Rx(roll),\n"
       "world frame), pose_sigma (the same six, one sigma), match_fitness (m^2, null without a\n"
       "match), match_accepted, step_ms and its parts (conversion_ms, matching_ms, fusion_ms,\n"
-      "gradient_ms), and with ground truth f1, precision, recall, iou, pose_error_m,\n"
+      "integrate_ms, gradient_ms, target_ms), and with ground truth f1, precision, recall, iou, "
+      "pose_error_m,\n"
       "pose_error_deg; with a reference registration (3DTK .frames) reference_error_m and\n"
       "reference_error_deg.";
   c.options = {{"out", "MAP", "the map file to write (.pvg, .bt or .ot); required"},

@@ -34,6 +34,7 @@ void addStepFields(nlohmann::ordered_json& j, const StepRecord& r) {
   j["matching_ms"] = r.timings.matching_ms;
   j["fusion_ms"] = r.timings.fusion_ms;
   j["gradient_ms"] = r.timings.gradient_ms;
+  j["target_ms"] = r.timings.target_ms;
   if (r.accuracy) {
     j["f1"] = r.accuracy->f1;
     j["precision"] = r.accuracy->precision;

@@ -286,13 +286,19 @@ void RegistrationSession::runStep(int k, int first, int last, Progress& progress
       gradientOfRegion(map_, region);
   }
   rec.timings.gradient_ms = msSince(t);
+
+  // 7. The registered sweep joins the matching targets of the next stops.
+  t = Clock::now();
+  const Cloud matchable = detail::matchableHits(world, 0.0);
+  registered_points_.push_back(detail::voxelCentroids(matchable.points, options_.target_leaf_size));
+  target_->add(registered_points_.back());
+  rec.timings.target_ms = msSince(t);
   rec.timings.step_ms = rec.timings.conversion_ms + rec.timings.matching_ms +
                         rec.timings.fusion_ms + rec.timings.integration_ms +
-                        rec.timings.gradient_ms;
+                        rec.timings.gradient_ms + rec.timings.target_ms;
 
   // Bookkeeping and evaluation.
   t = Clock::now();
-  const Cloud matchable = detail::matchableHits(world, 0.0);
   rec.total_points =
       rec.points + (k > 0 ? records_[static_cast<std::size_t>(k - 1)].total_points : 0);
   rec.cells = map_.counts();
@@ -303,8 +309,6 @@ void RegistrationSession::runStep(int k, int first, int last, Progress& progress
     rec.reference_error = poseError(rec.posterior.mean, *stop.reference);
   if (options_.evaluate_accuracy)
     rec.accuracy = accuracyAfter(k, cloud);
-  registered_points_.push_back(detail::voxelCentroids(matchable.points, options_.target_leaf_size));
-  target_->add(registered_points_.back());
   history_.record(map_);
   rec.timings.evaluation_ms = msSince(t);
   records_.push_back(std::move(rec));

@@ -1,6 +1,7 @@
 #include "SessionTarget.h"
 
 #include "StageTargets.h"
+#include "VoxelIdTable.h"
 
 #include <algorithm>
 #include <cmath>
@@ -35,40 +36,23 @@ std::vector<Eigen::Vector3f> voxelCentroids(const std::vector<Eigen::Vector3f>& 
                                             double leaf) {
   if (leaf <= 0.0)
     return points;
-  // Open addressing on the packed voxel key (21 bits per axis: +-1e6 voxels, far beyond any
-  // laser's range): several times faster than std::unordered_map on the matcher's clouds.
-  std::size_t capacity = 64;
-  while (capacity < 2 * points.size())
-    capacity *= 2;
-  const std::size_t mask = capacity - 1;
-  constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
-  std::vector<std::uint64_t> keys(capacity, kEmpty);
-  std::vector<std::uint32_t> slots(capacity);
+  VoxelIdTable ids;
+  ids.reserve(points.size() / 2);
   std::vector<Eigen::Vector3d> sums;
   std::vector<std::uint32_t> counts;
   sums.reserve(points.size() / 4 + 16);
   counts.reserve(points.size() / 4 + 16);
   const double inv_leaf = 1.0 / leaf;
-  const auto axis = [&](float v) {
-    return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(v * inv_leaf)) +
-                                      (1 << 20)) &
-           0x1FFFFF;
-  };
   for (const Eigen::Vector3f& p : points) {
     if (!p.allFinite())
       continue;
-    const std::uint64_t key = axis(p.x()) | (axis(p.y()) << 21) | (axis(p.z()) << 42);
-    std::size_t h = (key * 0x9E3779B97F4A7C15ull) >> 20 & mask;
-    while (keys[h] != kEmpty && keys[h] != key)
-      h = (h + 1) & mask;
-    if (keys[h] == kEmpty) {
-      keys[h] = key;
-      slots[h] = static_cast<std::uint32_t>(sums.size());
+    const auto [id, inserted] = ids.findOrInsert(voxelOf(p, inv_leaf));
+    if (inserted) {
       sums.push_back(p.cast<double>());
       counts.push_back(1);
     } else {
-      sums[slots[h]] += p.cast<double>();
-      ++counts[slots[h]];
+      sums[id] += p.cast<double>();
+      ++counts[id];
     }
   }
   std::vector<Eigen::Vector3f> out(sums.size());
@@ -90,18 +74,18 @@ void TargetAccumulator::add(const std::vector<Eigen::Vector3f>& points) {
   for (const Eigen::Vector3f& p : points) {
     if (!p.allFinite())
       continue;
-    const auto [it, inserted] = index_.emplace(voxelOf(p, inv_leaf), sums_.size());
+    const auto [id, inserted] = index_.findOrInsert(voxelOf(p, inv_leaf));
     if (inserted) {
       sums_.push_back(p.cast<double>());
       counts_.push_back(1);
       is_pending_.push_back(0);
     } else {
-      sums_[it->second] += p.cast<double>();
-      ++counts_[it->second];
+      sums_[id] += p.cast<double>();
+      ++counts_[id];
     }
-    if (stages_ && !is_pending_[it->second]) {
-      is_pending_[it->second] = 1;
-      pending_.push_back(static_cast<std::uint32_t>(it->second));
+    if (stages_ && !is_pending_[id]) {
+      is_pending_[id] = 1;
+      pending_.push_back(id);
     }
   }
 }

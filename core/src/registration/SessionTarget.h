@@ -4,11 +4,11 @@
 // cloud of a stop (its Hit points, cut to match_max_range).
 
 #include <memory>
-#include <unordered_map>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "VoxelIdTable.h"
 #include "pvgrid/map/VoxelKey.h"
 #include "pvgrid/sweep/Cloud.h"
 
@@ -47,7 +47,7 @@ class TargetAccumulator {
 
  private:
   double leaf_;
-  std::unordered_map<VoxelKey, std::size_t, VoxelKeyHash> index_;
+  VoxelIdTable index_;
   std::vector<Eigen::Vector3d> sums_;
   std::vector<int> counts_;
   std::vector<Eigen::Vector3f> raw_;  // leaf <= 0

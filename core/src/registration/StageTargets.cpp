@@ -7,59 +7,29 @@
 namespace pvgrid::detail {
 namespace {
 
-constexpr std::uint64_t kEmptyKey = ~std::uint64_t{0};
 constexpr std::uint32_t kNoVoxel = ~std::uint32_t{0};
 
 }  // namespace
 
-CentroidLevel::CentroidLevel(double leaf)
-    : leaf_(leaf), inv_leaf_(1.0 / leaf), keys_(64, kEmptyKey), slots_(64, 0) {}
+CentroidLevel::CentroidLevel(double leaf) : leaf_(leaf), inv_leaf_(1.0 / leaf) {}
 
-std::uint64_t CentroidLevel::keyOf(const Eigen::Vector3f& p) const {
-  // As voxelCentroids: 21 bits per axis.
-  const auto axis = [&](float v) {
-    return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(v * inv_leaf_)) +
-                                      (1 << 20)) &
-           0x1FFFFF;
-  };
-  return axis(p.x()) | (axis(p.y()) << 21) | (axis(p.z()) << 42);
+VoxelKey CentroidLevel::keyOf(const Eigen::Vector3f& p) const {
+  // As voxelCentroids.
+  return {static_cast<std::int32_t>(std::floor(p.x() * inv_leaf_)),
+          static_cast<std::int32_t>(std::floor(p.y() * inv_leaf_)),
+          static_cast<std::int32_t>(std::floor(p.z() * inv_leaf_))};
 }
 
-void CentroidLevel::grow() {
-  std::vector<std::uint64_t> keys(keys_.size() * 2, kEmptyKey);
-  std::vector<std::uint32_t> slots(keys.size(), 0);
-  const std::size_t mask = keys.size() - 1;
-  for (std::size_t i = 0; i < keys_.size(); ++i) {
-    if (keys_[i] == kEmptyKey)
-      continue;
-    std::size_t h = (keys_[i] * 0x9E3779B97F4A7C15ull) >> 20 & mask;
-    while (keys[h] != kEmptyKey)
-      h = (h + 1) & mask;
-    keys[h] = keys_[i];
-    slots[h] = slots_[i];
-  }
-  keys_ = std::move(keys);
-  slots_ = std::move(slots);
-}
-
-std::uint32_t CentroidLevel::voxelOf(std::uint64_t key) {
-  if (2 * (used_ + 1) > keys_.size())
-    grow();
-  const std::size_t mask = keys_.size() - 1;
-  std::size_t h = (key * 0x9E3779B97F4A7C15ull) >> 20 & mask;
-  while (keys_[h] != kEmptyKey && keys_[h] != key)
-    h = (h + 1) & mask;
-  if (keys_[h] == kEmptyKey) {
-    keys_[h] = key;
-    slots_[h] = static_cast<std::uint32_t>(counts_.size());
-    ++used_;
+std::uint32_t CentroidLevel::voxelOf(const VoxelKey& key) {
+  const auto [v, inserted] = ids_.findOrInsert(key);
+  if (inserted) {
     sums_.push_back(Eigen::Vector3d::Zero());
     counts_.push_back(0);
     centroids_.push_back(Eigen::Vector3f::Zero());
     was_alive_.push_back(0);
     dirty_.push_back(0);
   }
-  return slots_[h];
+  return v;
 }
 
 void CentroidLevel::touch(std::uint32_t v) {

@@ -8,6 +8,8 @@
 
 #include <Eigen/Core>
 
+#include "VoxelIdTable.h"
+
 namespace pvgrid::detail {
 
 /// One level: centroids per voxel of `leaf` of inputs that are added, moved and removed by id.
@@ -37,9 +39,8 @@ class CentroidLevel {
   const std::vector<Eigen::Vector3f>& points();
 
  private:
-  std::uint64_t keyOf(const Eigen::Vector3f& p) const;
-  std::uint32_t voxelOf(std::uint64_t key);
-  void grow();
+  VoxelKey keyOf(const Eigen::Vector3f& p) const;
+  std::uint32_t voxelOf(const VoxelKey& key);
   void touch(std::uint32_t v);
 
   double leaf_;
@@ -47,10 +48,8 @@ class CentroidLevel {
   // Inputs by id.
   std::vector<Eigen::Vector3f> inputs_;
   std::vector<std::uint32_t> voxel_of_input_;
-  // Open-addressing map from packed key to voxel.
-  std::vector<std::uint64_t> keys_;
-  std::vector<std::uint32_t> slots_;
-  std::size_t used_ = 0;
+  // The voxel of each key.
+  VoxelIdTable ids_;
   // Voxels.
   std::vector<Eigen::Vector3d> sums_;
   std::vector<std::uint32_t> counts_;

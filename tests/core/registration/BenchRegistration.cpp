@@ -117,7 +117,8 @@ int main(int argc, char** argv) {
     perturb(*dataset, perturb_t, perturb_deg);
   RegistrationSession session(dataset, options);
   std::printf(
-      "stop  conv_ms match_ms fusion_ms integ_ms grad_ms step_ms | octomap_ms | acc it fit "
+      "stop  conv_ms match_ms fusion_ms integ_ms grad_ms target_ms step_ms eval_ms | octomap_ms | "
+      "acc it fit "
       "inl | err_mm err_deg | ref_mm ref_deg | occupied f1\n");
   for (int k = 0; k < session.stepCount(); ++k) {
     session.runTo(k);
@@ -141,11 +142,13 @@ int main(int argc, char** argv) {
     (void)octomap;
 #endif
     std::printf(
-        "%4d %8.1f %8.1f %9.2f %8.1f %7.1f %7.1f | %10.1f | %3d %3d %.4f %.3f | %6.1f %7.3f | "
+        "%4d %8.1f %8.1f %9.2f %8.1f %7.1f %9.1f %7.1f %7.1f | %10.1f | %3d %3d %.4f %.3f | %6.1f "
+        "%7.3f | "
         "%6.1f %7.3f | %zu %.4f P %.4f R %.4f\n",
         k, r.timings.conversion_ms, r.timings.matching_ms, r.timings.fusion_ms,
-        r.timings.integration_ms, r.timings.gradient_ms, r.timings.step_ms, octomap_ms,
-        r.match.accepted ? 1 : 0, r.match.iterations, r.match.fitness, r.match.inlier_share,
+        r.timings.integration_ms, r.timings.gradient_ms, r.timings.target_ms, r.timings.step_ms,
+        r.timings.evaluation_ms, octomap_ms, r.match.accepted ? 1 : 0, r.match.iterations,
+        r.match.fitness, r.match.inlier_share,
         r.pose_error ? r.pose_error->translation_m * 1000 : -1.0,
         r.pose_error ? r.pose_error->rotation_deg : -1.0,
         r.reference_error ? r.reference_error->translation_m * 1000 : -1.0,

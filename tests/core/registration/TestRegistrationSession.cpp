@@ -193,9 +193,10 @@ class TestRegistrationSession : public QObject {
       QVERIFY(r.timings.matching_ms > 0.0);
       QVERIFY(r.timings.integration_ms > 0.0);
       QVERIFY(r.timings.gradient_ms > 0.0);
-      QVERIFY(std::abs(r.timings.step_ms -
-                       (r.timings.conversion_ms + r.timings.matching_ms + r.timings.fusion_ms +
-                        r.timings.integration_ms + r.timings.gradient_ms)) < 1e-9);
+      QVERIFY(r.timings.target_ms > 0.0);
+      QVERIFY(std::abs(r.timings.step_ms - (r.timings.conversion_ms + r.timings.matching_ms +
+                                            r.timings.fusion_ms + r.timings.integration_ms +
+                                            r.timings.gradient_ms + r.timings.target_ms)) < 1e-9);
       QVERIFY(r.points > 150000);
       QCOMPARE(r.total_points, s.record(k - 1).total_points + r.points);
       QVERIFY(r.cells.occupied > s.record(k - 1).cells.occupied / 2);

@@ -131,13 +131,14 @@ class TestPosesPlots : public QObject {
   void plotsHaveOnePointPerStepWithTheRecordsValues() {
     const QVector<QPointF> matching = plots_->seriesPoints(Chart::Runtime, "matching");
     const QVector<QPointF> gradient = plots_->seriesPoints(Chart::Runtime, "gradient");
+    const QVector<QPointF> target = plots_->seriesPoints(Chart::Runtime, "target");
     const QVector<QPointF> f1 = plots_->seriesPoints(Chart::Accuracy, "F1");
     const QVector<QPointF> recall = plots_->seriesPoints(Chart::Accuracy, "recall");
     const QVector<QPointF> ratio = plots_->seriesPoints(Chart::Compression, "log10(points / cell)");
     rbf_error_ = plots_->seriesPoints(Chart::PoseError, "rbf [mm]");
     const QVector<QPointF> rbf_deg = plots_->seriesPoints(Chart::PoseError, "rbf [deg]");
-    const QVector<QPointF>* all[] = {&matching, &gradient,   &f1,     &recall,
-                                     &ratio,    &rbf_error_, &rbf_deg};
+    const QVector<QPointF>* all[] = {&matching, &gradient, &target,     &f1,
+                                     &recall,   &ratio,    &rbf_error_, &rbf_deg};
     for (const QVector<QPointF>* series : all)
       QCOMPARE(series->size(), kStops);
     double runtime_max = 0.0;
@@ -145,6 +146,7 @@ class TestPosesPlots : public QObject {
       const StepRecord& r = record(k);
       QCOMPARE(matching[k], QPointF(k, r.timings.matching_ms));
       QCOMPARE(gradient[k], QPointF(k, r.timings.gradient_ms));
+      QCOMPARE(target[k], QPointF(k, r.timings.target_ms));
       QCOMPARE(f1[k], QPointF(k, r.accuracy->f1));
       QCOMPARE(recall[k], QPointF(k, r.accuracy->recall));
       QCOMPARE(ratio[k], QPointF(k, r.compression.log10_ratio));
@@ -152,7 +154,7 @@ class TestPosesPlots : public QObject {
       QCOMPARE(rbf_deg[k], QPointF(k, r.pose_error->rotation_deg));
       const StepTimings& t = r.timings;
       runtime_max = std::max(runtime_max, t.conversion_ms + t.matching_ms + t.fusion_ms +
-                                              t.integration_ms + t.gradient_ms);
+                                              t.integration_ms + t.gradient_ms + t.target_ms);
     }
     // The axes follow the data: every step and the tallest stacked bar fit.
     QCOMPARE(plots_->axisRange(Chart::Runtime, Qt::Horizontal), QPointF(-0.5, kStops - 0.5));

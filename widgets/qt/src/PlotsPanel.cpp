@@ -59,8 +59,8 @@ PlotsPanel::PlotsPanel(WorkbenchSession& session, QWidget* parent)
 
   Plot& runtime = makePlot(Chart::Runtime, tr("Runtime"), tr("Runtime per step"), tr("time [ms]"));
   bars_ = new QStackedBarSeries(runtime.chart);
-  for (const QString& part :
-       {tr("conversion"), tr("matching"), tr("fusion"), tr("integration"), tr("gradient")}) {
+  for (const QString& part : {tr("conversion"), tr("matching"), tr("fusion"), tr("integration"),
+                              tr("gradient"), tr("target")}) {
     auto* set = new QBarSet(part, bars_);
     bars_->append(set);
     parts_.push_back(set);
@@ -259,8 +259,8 @@ void PlotsPanel::rebuild() {
   for (int k = 0; k < n; ++k) {
     const StepRecord& r = session_.result(k)->record;
     const StepTimings& t = r.timings;
-    const double values[] = {t.conversion_ms, t.matching_ms, t.fusion_ms, t.integration_ms,
-                             t.gradient_ms};
+    const double values[] = {t.conversion_ms,  t.matching_ms, t.fusion_ms,
+                             t.integration_ms, t.gradient_ms, t.target_ms};
     for (int i = 0; i < parts_.size(); ++i)
       parts[i] << values[i];
     steps << QString::number(k);

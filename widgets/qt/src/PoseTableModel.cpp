@@ -111,6 +111,8 @@ QVariant PoseTableModel::value(int row, PoseColumn column) const {
       return t.integration_ms;
     case PoseColumn::GradientMs:
       return t.gradient_ms;
+    case PoseColumn::TargetMs:
+      return t.target_ms;
     case PoseColumn::OccupiedCells:
       return static_cast<qulonglong>(r->cells.occupied);
     case PoseColumn::FreeCells:
@@ -203,6 +205,8 @@ QString PoseTableModel::title(PoseColumn column) {
       return tr("integration [ms]");
     case PoseColumn::GradientMs:
       return tr("gradient [ms]");
+    case PoseColumn::TargetMs:
+      return tr("target [ms]");
     case PoseColumn::OccupiedCells:
       return tr("occupied cells");
     case PoseColumn::FreeCells:

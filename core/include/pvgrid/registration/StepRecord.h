@@ -26,10 +26,14 @@ struct StepTimings {
   double integration_ms = 0.0;
   /// Gradient of the probability field around the sweep.
   double gradient_ms = 0.0;
-  /// Accuracy evaluation and bookkeeping (history); not part of the registration proper.
+  /// Adding the registered sweep to the matching targets of the next stops (its 2 cm
+  /// centroids into the per-stage voxel sums).
+  double target_ms = 0.0;
+  /// Accuracy evaluation and bookkeeping (cell counts, history); not part of the registration
+  /// proper.
   double evaluation_ms = 0.0;
-  /// conversion + matching + fusion + integration + gradient (what the thesis calls the runtime
-  /// of one registration); evaluation_ms is not included.
+  /// conversion + matching + fusion + integration + gradient + target (what the thesis calls the
+  /// runtime of one registration); evaluation_ms is not included.
   double step_ms = 0.0;
 };
 

@@ -237,16 +237,17 @@ std::vector<std::string> writeReport(const ReportInput& input, const std::string
     spec.y_label = "ms";
     if (!input.runs.empty()) {
       const FilterRun& run = input.runs.front();
-      const char* names[] = {"conversion", "matching", "fusion", "integration", "gradient", "step"};
-      for (int part = 0; part < 6; ++part) {
+      const char* names[] = {"conversion", "matching", "fusion", "integration",
+                             "gradient",   "target",   "step"};
+      for (int part = 0; part < 7; ++part) {
         Series s;
         s.name = names[part];
         s.color = paletteColor(part);
         s.x = stops(run);
         for (const StepRecord& r : run.records) {
           const StepTimings& t = r.timings;
-          const double v[] = {t.conversion_ms,  t.matching_ms, t.fusion_ms,
-                              t.integration_ms, t.gradient_ms, t.step_ms};
+          const double v[] = {t.conversion_ms, t.matching_ms, t.fusion_ms, t.integration_ms,
+                              t.gradient_ms,   t.target_ms,   t.step_ms};
           s.y.push_back(v[part]);
         }
         spec.series.push_back(std::move(s));

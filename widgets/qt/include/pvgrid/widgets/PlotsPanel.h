@@ -43,9 +43,9 @@ class PlotsPanel : public QWidget {
   /// Shows the chart's tab.
   void showChart(Chart which);
   /// Names of the chart's data series in order (not the current-step marker). Runtime: the parts
-  /// ("conversion", "matching", "fusion", "integration", "gradient"); pose error: "<filter> [mm]"
-  /// and "<filter> [deg]" per filter run; accuracy: "F1", "precision", "recall"; compression:
-  /// "log10(points / cell)".
+  /// ("conversion", "matching", "fusion", "integration", "gradient", "target"); pose error:
+  /// "<filter> [mm]" and "<filter> [deg]" per filter run; accuracy: "F1", "precision", "recall";
+  /// compression: "log10(points / cell)".
   QStringList seriesNames(Chart which) const;
   /// The points (step, value) of the named series; empty when there is no such series.
   QVector<QPointF> seriesPoints(Chart which, const QString& name) const;

@@ -42,6 +42,7 @@ enum class PoseColumn {
   FusionMs,
   IntegrationMs,
   GradientMs,
+  TargetMs,
   OccupiedCells,
   FreeCells,
   PointsPerCell,
