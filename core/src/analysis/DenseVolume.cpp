@@ -87,7 +87,7 @@ DenseVolume exportDenseVolume(const VoxelGrid& grid, const CellBox& requested,
                               const DenseExportOptions& options) {
   if (options.padding_cells < 0)
     throw InvalidArgument("dense volume: padding_cells must be >= 0");
-  if (requested.isEmpty() || requested.min.y > requested.max.y || requested.min.z > requested.max.z)
+  if (requested.isEmpty())
     return {};
   const CellBox box = padded(requested, options.padding_cells);
   Lattice lattice;

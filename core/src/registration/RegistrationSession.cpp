@@ -48,7 +48,7 @@ constexpr std::int32_t kGradientSlabCells = 16;
 /// differences.
 void gradientOfRegion(const VoxelGrid& grid, const Aabb& region) {
   const CellBox box = cellBoxOf(region, grid.resolution());
-  if (box.isEmpty() || box.min.y > box.max.y || box.min.z > box.max.z)
+  if (box.isEmpty())
     return;
   for (std::int32_t z = box.min.z; z <= box.max.z; z += kGradientSlabCells) {
     CellBox slab = box;

@@ -102,6 +102,21 @@ class TestOccupancy : public QObject {
     QVERIFY(box.max == (VoxelKey{10, 0, 0}));
     QCOMPARE(grid.cellsInProbabilityRange(0.6, 1.0).size(), std::size_t(1));
   }
+  void cellBoxIsEmptyWhenAnyAxisIsInverted() {
+    QVERIFY(CellBox().isEmpty());
+    QCOMPARE(CellBox().volumeCells(), 0.0);
+    CellBox box;
+    box.min = {0, 0, 0};
+    box.max = {3, 1, 0};
+    QVERIFY(!box.isEmpty());
+    QCOMPARE(box.volumeCells(), 8.0);
+    box.max.y = -1;  // x fine, y inverted
+    QVERIFY(box.isEmpty());
+    QCOMPARE(box.volumeCells(), 0.0);
+    box.max.y = 1;
+    box.min.z = 2;  // z inverted
+    QVERIFY(box.isEmpty());
+  }
   void hitWinsOverMissInOneSweep() {
     VoxelGrid grid(at(0.1));
     // The second beam ends in cell 5, which the first beam crosses.

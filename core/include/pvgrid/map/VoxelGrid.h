@@ -49,8 +49,8 @@ struct CellBox {
   /// Largest index per axis.
   VoxelKey max{std::numeric_limits<std::int32_t>::min(), std::numeric_limits<std::int32_t>::min(),
                std::numeric_limits<std::int32_t>::min()};
-  /// True when no cell was added.
-  bool isEmpty() const { return min.x > max.x; }
+  /// True when the box holds no cell (min > max on any axis, e.g. as default-constructed).
+  bool isEmpty() const { return min.x > max.x || min.y > max.y || min.z > max.z; }
   /// Number of cells inside (0 when empty).
   double volumeCells() const;
 };
