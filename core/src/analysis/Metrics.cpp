@@ -1,6 +1,8 @@
 #include "pvgrid/analysis/Metrics.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <unordered_set>
 
@@ -13,17 +15,77 @@
 namespace pvgrid {
 namespace {
 
-using KeySet = std::unordered_set<VoxelKey, VoxelKeyHash>;
+/// A set of cells for membership and neighbourhood queries, duplicates dropped: a bitmap over
+/// the set's bounding box when that box has at most kMaxBitmapCells cells (a room at 5 cm: a
+/// few hundred kilobytes, one bit test per query), else a hash set.
+class CellSet {
+ public:
+  static constexpr double kMaxBitmapCells = double(std::uint64_t(1) << 27);  // 16 MiB of bits
 
-/// True when a key of `set` lies within Chebyshev distance `r` of `k`.
-bool near(const KeySet& set, const VoxelKey& k, int r) {
-  for (int dz = -r; dz <= r; ++dz)
-    for (int dy = -r; dy <= r; ++dy)
-      for (int dx = -r; dx <= r; ++dx)
-        if (set.count({k.x + dx, k.y + dy, k.z + dz}))
-          return true;
-  return false;
-}
+  explicit CellSet(const std::vector<VoxelKey>& keys) {
+    for (const VoxelKey& k : keys) {
+      box_.min = {std::min(box_.min.x, k.x), std::min(box_.min.y, k.y), std::min(box_.min.z, k.z)};
+      box_.max = {std::max(box_.max.x, k.x), std::max(box_.max.y, k.y), std::max(box_.max.z, k.z)};
+    }
+    dense_ = !box_.isEmpty() && box_.volumeCells() <= kMaxBitmapCells;
+    if (dense_) {
+      nx_ = std::int64_t(box_.max.x) - box_.min.x + 1;
+      ny_ = std::int64_t(box_.max.y) - box_.min.y + 1;
+      const auto cells = static_cast<std::size_t>(box_.volumeCells());
+      bits_.assign((cells + 63) / 64, 0);
+    }
+    unique_.reserve(keys.size());
+    for (const VoxelKey& k : keys) {
+      if (dense_) {
+        const std::size_t i = indexOf(k);
+        std::uint64_t& word = bits_[i >> 6];
+        const std::uint64_t bit = std::uint64_t(1) << (i & 63);
+        if (word & bit)
+          continue;
+        word |= bit;
+      } else if (!hash_.insert(k).second) {
+        continue;
+      }
+      unique_.push_back(k);
+    }
+  }
+  /// The distinct cells, in first-met order.
+  const std::vector<VoxelKey>& cells() const { return unique_; }
+  /// True when `k` is in the set.
+  bool contains(const VoxelKey& k) const {
+    if (!dense_)
+      return hash_.count(k) != 0;
+    if (k.x < box_.min.x || k.x > box_.max.x || k.y < box_.min.y || k.y > box_.max.y ||
+        k.z < box_.min.z || k.z > box_.max.z)
+      return false;
+    const std::size_t i = indexOf(k);
+    return (bits_[i >> 6] >> (i & 63)) & 1u;
+  }
+  /// True when a cell of the set lies within Chebyshev distance `r` of `k`.
+  bool near(const VoxelKey& k, int r) const {
+    for (int dz = -r; dz <= r; ++dz)
+      for (int dy = -r; dy <= r; ++dy)
+        for (int dx = -r; dx <= r; ++dx)
+          if (contains({k.x + dx, k.y + dy, k.z + dz}))
+            return true;
+    return false;
+  }
+
+ private:
+  std::size_t indexOf(const VoxelKey& k) const {
+    return static_cast<std::size_t>(
+        ((std::int64_t(k.z) - box_.min.z) * ny_ + (std::int64_t(k.y) - box_.min.y)) * nx_ +
+        (std::int64_t(k.x) - box_.min.x));
+  }
+
+  CellBox box_;
+  bool dense_ = false;
+  std::int64_t nx_ = 0;
+  std::int64_t ny_ = 0;
+  std::vector<std::uint64_t> bits_;
+  std::unordered_set<VoxelKey, VoxelKeyHash> hash_;
+  std::vector<VoxelKey> unique_;
+};
 
 double ratio(std::size_t a, std::size_t b) {
   return b == 0 ? 0.0 : static_cast<double>(a) / static_cast<double>(b);
@@ -35,19 +97,19 @@ AccuracyMetrics compareCellSets(const std::vector<VoxelKey>& occupied,
                                 const std::vector<VoxelKey>& truth, int tolerance_cells) {
   if (tolerance_cells < 0 || tolerance_cells > 8)
     throw InvalidArgument("accuracy: tolerance_cells must be 0 to 8");
-  const KeySet o(occupied.begin(), occupied.end());
-  const KeySet g(truth.begin(), truth.end());
+  const CellSet o(occupied);
+  const CellSet g(truth);
   AccuracyMetrics m;
-  m.occupied_cells = o.size();
-  m.truth_cells = g.size();
-  for (const VoxelKey& k : o) {
-    if (near(g, k, tolerance_cells))
+  m.occupied_cells = o.cells().size();
+  m.truth_cells = g.cells().size();
+  for (const VoxelKey& k : o.cells()) {
+    if (g.near(k, tolerance_cells))
       ++m.occupied_near_truth;
-    if (g.count(k))
+    if (g.contains(k))
       ++m.intersection;
   }
-  for (const VoxelKey& k : g)
-    if (near(o, k, tolerance_cells))
+  for (const VoxelKey& k : g.cells())
+    if (o.near(k, tolerance_cells))
       ++m.truth_near_occupied;
   m.union_cells = m.occupied_cells + m.truth_cells - m.intersection;
   m.precision = ratio(m.occupied_near_truth, m.occupied_cells);

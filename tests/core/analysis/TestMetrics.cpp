@@ -117,6 +117,42 @@ class TestMetrics : public QObject {
     QCOMPARE(g.map_bytes, grid.memoryBytes());
     QVERIFY(std::isinf(compression(10, 0, 0, 0).log10_ratio));
   }
+  void cellSetsCompareWithToleranceIgnoringDuplicates() {
+    // O = {a, a, b}, G = {c, d}: a is one cell from c, b and d are far from everything.
+    const std::vector<VoxelKey> occupied = {{0, 0, 0}, {0, 0, 0}, {5, 0, 0}};
+    const std::vector<VoxelKey> truth = {{1, 1, -1}, {10, 0, 0}};
+    const AccuracyMetrics m = compareCellSets(occupied, truth, 1);
+    QCOMPARE(m.occupied_cells, std::size_t(2));
+    QCOMPARE(m.truth_cells, std::size_t(2));
+    QCOMPARE(m.occupied_near_truth, std::size_t(1));
+    QCOMPARE(m.truth_near_occupied, std::size_t(1));
+    QCOMPARE(m.intersection, std::size_t(0));
+    QCOMPARE(m.union_cells, std::size_t(4));
+    QCOMPARE(m.precision, 0.5);
+    QCOMPARE(m.recall, 0.5);
+    QCOMPARE(m.f1, 0.5);
+    QCOMPARE(m.iou, 0.0);
+    // Without tolerance nothing matches; with 5 cells b reaches d too.
+    QCOMPARE(compareCellSets(occupied, truth, 0).occupied_near_truth, std::size_t(0));
+    QCOMPARE(compareCellSets(occupied, truth, 5).occupied_near_truth, std::size_t(2));
+    // Identical sets: everything matches, also exactly.
+    const AccuracyMetrics same = compareCellSets(truth, truth, 0);
+    QCOMPARE(same.f1, 1.0);
+    QCOMPARE(same.iou, 1.0);
+  }
+
+  void farApartCellSetsGiveTheSameCounts() {
+    // A set spanning more cells than a bitmap would hold takes the hashed path: same rules.
+    const std::vector<VoxelKey> occupied = {{0, 0, 0}, {0, 0, 0}, {500000000, 0, 0}};
+    const std::vector<VoxelKey> truth = {{1, 1, -1}, {500000001, 0, 0}, {-400000000, 7, 7}};
+    const AccuracyMetrics m = compareCellSets(occupied, truth, 1);
+    QCOMPARE(m.occupied_cells, std::size_t(2));
+    QCOMPARE(m.truth_cells, std::size_t(3));
+    QCOMPARE(m.occupied_near_truth, std::size_t(2));
+    QCOMPARE(m.truth_near_occupied, std::size_t(2));
+    QCOMPARE(m.intersection, std::size_t(0));
+  }
+
   void poseErrorInMetresAndDegrees() {
     const Pose truth = Pose::fromXyzRpy(1.0, 2.0, 0.5, 0.0, 0.0, degToRad(20.0));
     const Pose estimate = Pose::fromXyzRpy(4.0, 6.0, 0.5, 0.0, 0.0, degToRad(32.5));
