@@ -7,7 +7,6 @@
 /// Only creating new grid blocks is serial. Both phases are independent of the split, so any thread
 /// count gives the same grid bit for bit.
 
-#include <algorithm>
 #include <cstdlib>
 #include <limits>
 
@@ -23,53 +22,24 @@
 namespace pvgrid {
 namespace {
 
-/// Casts the beams of the chunks this thread takes from `queue` into `marks`; adds ray steps
-/// and skipped beams. The near-field cube is centred on the sweep's first origin (a sweep's
-/// origins lie close together), for every thread.
+/// Casts the beams of the chunks this thread takes from `queue` into `marks` (as
+/// castBeamChunks): a Hit beam marks its free cells and its end cell as hit.
 void castBeams(const Cloud& cloud, detail::ChunkQueue& queue, const OccupancyOptions& options,
                double inv_resolution, detail::NearFieldMarks& near, detail::SweepMarks& marks,
                std::size_t& steps, std::size_t& skipped) {
-  const double resolution = options.resolution;
-  const double max_range = options.max_range;
-  double no_return_length = options.no_return_free_length;
-  if (max_range > 0.0)
-    no_return_length = std::min(no_return_length, max_range);
   constexpr double kNoStop = std::numeric_limits<double>::infinity();
-  std::vector<VoxelKey> buffer(4096);
-  detail::centerOnFirstOrigin(cloud, inv_resolution, near);
-  std::size_t begin = 0;
-  std::size_t end = 0;
-  while (queue.next(begin, end)) {
-    for (std::size_t i = begin; i < end; ++i) {
-      const Eigen::Vector3f& origin = cloud.origins[i];
-      const Eigen::Vector3f& point = cloud.points[i];
-      long visited = 0;
-      if (cloud.kinds[i] == BeamKind::Hit) {
-        if (max_range < 0.0 || detail::octomapNorm(point - origin) <= max_range) {
-          visited = detail::traceAndMark(origin, point, resolution, inv_resolution, kNoStop, buffer,
-                                         near, marks);
-          VoxelKey key;
-          if (detail::keyOfChecked(point, inv_resolution, key)) {
-            marks.at(blockKeyOf(key)).hit.set(cellOffsetInBlock(key));
-          }
-        } else {
-          const Eigen::Vector3f cut = detail::cutRay(origin, point, max_range);
-          visited = detail::traceAndMark(origin, cut, resolution, inv_resolution, kNoStop, buffer,
-                                         near, marks);
-        }
-      } else if (cloud.kinds[i] == BeamKind::NoReturn && no_return_length > 0.0) {
-        const Eigen::Vector3f cut = detail::cutRay(origin, point, no_return_length);
-        visited = detail::traceAndMark(origin, cut, resolution, inv_resolution, kNoStop, buffer,
-                                       near, marks);
-      }
-      if (visited < 0) {
-        ++skipped;
-      } else {
-        steps += static_cast<std::size_t>(visited);
-      }
-    }
-  }
-  near.flushInto(marks);
+  const double resolution = options.resolution;
+  detail::castBeamChunks(cloud, queue, options, inv_resolution, near, marks, steps, skipped,
+                         [&](const Eigen::Vector3f& origin, const Eigen::Vector3f& point,
+                             std::vector<VoxelKey>& buffer) {
+                           const long visited =
+                               detail::traceAndMark(origin, point, resolution, inv_resolution,
+                                                    kNoStop, buffer, near, marks);
+                           VoxelKey key;
+                           if (detail::keyOfChecked(point, inv_resolution, key))
+                             marks.at(blockKeyOf(key)).hit.set(cellOffsetInBlock(key));
+                           return visited;
+                         });
 }
 
 }  // namespace

@@ -4,14 +4,18 @@
 /// misses near the sensor go to the dense near-field bitmap, the others to the hashed blocks.
 /// Private to the map code.
 
+#include <algorithm>
 #include <cstdlib>
+#include <limits>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "Dda.h"
 #include "NearFieldMarks.h"
+#include "Parallel.h"
 #include "SweepMarks.h"
+#include "pvgrid/map/OccupancyOptions.h"
 #include "pvgrid/sweep/Cloud.h"
 
 namespace pvgrid::detail {
@@ -70,6 +74,55 @@ inline long traceAndMark(const Eigen::Vector3f& origin, const Eigen::Vector3f& e
     words[offset >> 6] |= std::uint64_t(1) << (offset & 63);
   }
   return visited;
+}
+
+/// Casts the beams of the chunks this thread takes from `queue` into `marks`, the loop both
+/// integrators share: the near-field cube is centred on the sweep's first origin; a Hit beam
+/// within options.max_range (any range when it is < 0) goes to
+/// hit(origin, point, buffer), which traces and marks it and returns traceAndMark's count; a
+/// Hit beyond max_range marks free space up to max_range and a NoReturn beam up to
+/// no_return_free_length (capped by a positive max_range), neither with a hit. Adds ray steps
+/// and skipped beams (an end outside the grid).
+template <class Hit>
+void castBeamChunks(const Cloud& cloud, ChunkQueue& queue, const OccupancyOptions& options,
+                    double inv_resolution, NearFieldMarks& near, SweepMarks& marks,
+                    std::size_t& steps, std::size_t& skipped, Hit&& hit) {
+  constexpr double kNoStop = std::numeric_limits<double>::infinity();
+  const double resolution = options.resolution;
+  const double max_range = options.max_range;
+  double no_return_length = options.no_return_free_length;
+  if (max_range > 0.0)
+    no_return_length = std::min(no_return_length, max_range);
+  std::vector<VoxelKey> buffer(4096);
+  centerOnFirstOrigin(cloud, inv_resolution, near);
+  std::size_t begin = 0;
+  std::size_t end = 0;
+  while (queue.next(begin, end)) {
+    for (std::size_t i = begin; i < end; ++i) {
+      const Eigen::Vector3f& origin = cloud.origins[i];
+      const Eigen::Vector3f& point = cloud.points[i];
+      long visited = 0;
+      if (cloud.kinds[i] == BeamKind::Hit) {
+        if (max_range < 0.0 || octomapNorm(point - origin) <= max_range) {
+          visited = hit(origin, point, buffer);
+        } else {
+          const Eigen::Vector3f cut = cutRay(origin, point, max_range);
+          visited =
+              traceAndMark(origin, cut, resolution, inv_resolution, kNoStop, buffer, near, marks);
+        }
+      } else if (cloud.kinds[i] == BeamKind::NoReturn && no_return_length > 0.0) {
+        const Eigen::Vector3f cut = cutRay(origin, point, no_return_length);
+        visited =
+            traceAndMark(origin, cut, resolution, inv_resolution, kNoStop, buffer, near, marks);
+      }
+      if (visited < 0) {
+        ++skipped;
+      } else {
+        steps += static_cast<std::size_t>(visited);
+      }
+    }
+  }
+  near.flushInto(marks);
 }
 
 }  // namespace pvgrid::detail

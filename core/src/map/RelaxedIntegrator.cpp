@@ -12,7 +12,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <limits>
 
 #include "CellArrayPool.h"
 #include "Dda.h"
@@ -88,59 +87,32 @@ void spreadHit(const Eigen::Vector3f& point, double sigma, const OccupancyOption
   }
 }
 
-/// Casts the beams of the chunks this thread takes from `queue` into `marks` (misses through
-/// the near-field bitmap `near`, centred on the sweep's first origin); adds ray steps and
-/// skipped beams.
+/// Casts the beams of the chunks this thread takes from `queue` into `marks` (as
+/// castBeamChunks): a Hit beam's misses stop free_stop_sigmas * sigma before its end point and
+/// its hit is spread over the cells around it.
 void castBeamsRelaxed(const Cloud& cloud, detail::ChunkQueue& queue,
                       const OccupancyOptions& options, const SensorModel& sensor,
                       double inv_resolution, detail::NearFieldMarks& near,
                       detail::SweepMarks& marks, std::size_t& steps, std::size_t& skipped) {
-  constexpr double kNoStop = std::numeric_limits<double>::infinity();
   const double resolution = options.resolution;
-  const double max_range = options.max_range;
-  double no_return_length = options.no_return_free_length;
-  if (max_range > 0.0)
-    no_return_length = std::min(no_return_length, max_range);
   const double pose_var = options.sigma_pose * options.sigma_pose;
-  std::vector<VoxelKey> buffer(4096);
-  detail::centerOnFirstOrigin(cloud, inv_resolution, near);
-  std::size_t begin = 0;
-  std::size_t end = 0;
-  while (queue.next(begin, end)) {
-    for (std::size_t i = begin; i < end; ++i) {
-      const Eigen::Vector3f& origin = cloud.origins[i];
-      const Eigen::Vector3f& point = cloud.points[i];
-      long visited = 0;
-      if (cloud.kinds[i] == BeamKind::Hit) {
+  detail::castBeamChunks(
+      cloud, queue, options, inv_resolution, near, marks, steps, skipped,
+      [&](const Eigen::Vector3f& origin, const Eigen::Vector3f& point,
+          std::vector<VoxelKey>& buffer) {
+        // (With a max_range the norm was also taken for the range test; a beam's spreading
+        // costs far more than that second square root.)
         const double range = detail::octomapNorm(point - origin);
-        if (max_range < 0.0 || range <= max_range) {
-          const double range_sigma = sensor.rangeSigma(range);
-          const double sigma = std::sqrt(range_sigma * range_sigma + pose_var);
-          const double stop = static_cast<float>(range) - options.free_stop_sigmas * sigma;
-          visited = detail::traceAndMark(origin, point, resolution, inv_resolution, stop, buffer,
-                                         near, marks);
-          VoxelKey key;
-          if (detail::keyOfChecked(point, inv_resolution, key) && sigma > 0.0) {
-            spreadHit(point, sigma, options, inv_resolution, marks);
-          }
-        } else {
-          const Eigen::Vector3f cut = detail::cutRay(origin, point, max_range);
-          visited = detail::traceAndMark(origin, cut, resolution, inv_resolution, kNoStop, buffer,
-                                         near, marks);
-        }
-      } else if (cloud.kinds[i] == BeamKind::NoReturn && no_return_length > 0.0) {
-        const Eigen::Vector3f cut = detail::cutRay(origin, point, no_return_length);
-        visited = detail::traceAndMark(origin, cut, resolution, inv_resolution, kNoStop, buffer,
-                                       near, marks);
-      }
-      if (visited < 0) {
-        ++skipped;
-      } else {
-        steps += static_cast<std::size_t>(visited);
-      }
-    }
-  }
-  near.flushInto(marks);
+        const double range_sigma = sensor.rangeSigma(range);
+        const double sigma = std::sqrt(range_sigma * range_sigma + pose_var);
+        const double stop = static_cast<float>(range) - options.free_stop_sigmas * sigma;
+        const long visited = detail::traceAndMark(origin, point, resolution, inv_resolution, stop,
+                                                  buffer, near, marks);
+        VoxelKey key;
+        if (detail::keyOfChecked(point, inv_resolution, key) && sigma > 0.0)
+          spreadHit(point, sigma, options, inv_resolution, marks);
+        return visited;
+      });
 }
 
 }  // namespace
