@@ -4,19 +4,9 @@
 #include "VoxelIdTable.h"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdint>
 
 namespace pvgrid::detail {
-namespace {
-
-VoxelKey voxelOf(const Eigen::Vector3f& p, double inv_leaf) {
-  return {static_cast<std::int32_t>(std::floor(p.x() * inv_leaf)),
-          static_cast<std::int32_t>(std::floor(p.y() * inv_leaf)),
-          static_cast<std::int32_t>(std::floor(p.z() * inv_leaf))};
-}
-
-}  // namespace
 
 Cloud matchableHits(const Cloud& cloud, double max_range) {
   Cloud hits;
@@ -32,36 +22,47 @@ Cloud matchableHits(const Cloud& cloud, double max_range) {
   return hits;
 }
 
+void VoxelSums::reserve(std::size_t voxels) {
+  ids_.reserve(voxels);
+  sums_.reserve(voxels);
+  counts_.reserve(voxels);
+}
+
+std::pair<std::uint32_t, bool> VoxelSums::add(const Eigen::Vector3f& p) {
+  const auto [id, inserted] = ids_.findOrInsert(leafVoxelOf(p, inv_leaf_));
+  if (inserted) {
+    sums_.push_back(p.cast<double>());
+    counts_.push_back(1);
+  } else {
+    sums_[id] += p.cast<double>();
+    ++counts_[id];
+  }
+  return {id, inserted};
+}
+
+void VoxelSums::clear() {
+  ids_.clear();
+  sums_.clear();
+  counts_.clear();
+}
+
 std::vector<Eigen::Vector3f> voxelCentroids(const std::vector<Eigen::Vector3f>& points,
                                             double leaf) {
   if (leaf <= 0.0)
     return points;
-  VoxelIdTable ids;
-  ids.reserve(points.size() / 2);
-  std::vector<Eigen::Vector3d> sums;
-  std::vector<std::uint32_t> counts;
-  sums.reserve(points.size() / 4 + 16);
-  counts.reserve(points.size() / 4 + 16);
-  const double inv_leaf = 1.0 / leaf;
+  VoxelSums voxels(leaf);
+  voxels.reserve(points.size() / 4 + 16);
   for (const Eigen::Vector3f& p : points) {
-    if (!p.allFinite())
-      continue;
-    const auto [id, inserted] = ids.findOrInsert(voxelOf(p, inv_leaf));
-    if (inserted) {
-      sums.push_back(p.cast<double>());
-      counts.push_back(1);
-    } else {
-      sums[id] += p.cast<double>();
-      ++counts[id];
-    }
+    if (p.allFinite())
+      voxels.add(p);
   }
-  std::vector<Eigen::Vector3f> out(sums.size());
-  for (std::size_t i = 0; i < sums.size(); ++i)
-    out[i] = (sums[i] / counts[i]).cast<float>();
+  std::vector<Eigen::Vector3f> out(voxels.size());
+  for (std::size_t i = 0; i < out.size(); ++i)
+    out[i] = voxels.centroid(static_cast<std::uint32_t>(i));
   return out;
 }
 
-TargetAccumulator::TargetAccumulator(double leaf) : leaf_(leaf) {}
+TargetAccumulator::TargetAccumulator(double leaf) : leaf_(leaf), voxels_(leaf) {}
 
 TargetAccumulator::~TargetAccumulator() = default;
 
@@ -70,19 +71,12 @@ void TargetAccumulator::add(const std::vector<Eigen::Vector3f>& points) {
     raw_.insert(raw_.end(), points.begin(), points.end());
     return;
   }
-  const double inv_leaf = 1.0 / leaf_;
   for (const Eigen::Vector3f& p : points) {
     if (!p.allFinite())
       continue;
-    const auto [id, inserted] = index_.findOrInsert(voxelOf(p, inv_leaf));
-    if (inserted) {
-      sums_.push_back(p.cast<double>());
-      counts_.push_back(1);
+    const auto [id, inserted] = voxels_.add(p);
+    if (inserted)
       is_pending_.push_back(0);
-    } else {
-      sums_[id] += p.cast<double>();
-      ++counts_[id];
-    }
     if (stages_ && !is_pending_[id]) {
       is_pending_[id] = 1;
       pending_.push_back(id);
@@ -95,14 +89,14 @@ StageTargets& TargetAccumulator::stageTargets(const std::vector<double>& leaves)
     stages_ = std::make_unique<StageTargets>(leaves);
     pending_.clear();
     std::fill(is_pending_.begin(), is_pending_.end(), std::uint8_t{0});
-    for (std::size_t i = 0; i < sums_.size(); ++i)
-      stages_->set(static_cast<std::uint32_t>(i), (sums_[i] / counts_[i]).cast<float>());
+    for (std::size_t i = 0; i < voxels_.size(); ++i)
+      stages_->set(static_cast<std::uint32_t>(i), voxels_.centroid(static_cast<std::uint32_t>(i)));
   } else {
     // In id order: voxels appear in the order voxelCentroids would meet them.
     std::sort(pending_.begin(), pending_.end());
     for (const std::uint32_t i : pending_) {
       is_pending_[i] = 0;
-      stages_->set(i, (sums_[i] / counts_[i]).cast<float>());
+      stages_->set(i, voxels_.centroid(i));
     }
     pending_.clear();
   }
@@ -111,9 +105,7 @@ StageTargets& TargetAccumulator::stageTargets(const std::vector<double>& leaves)
 }
 
 void TargetAccumulator::clear() {
-  index_.clear();
-  sums_.clear();
-  counts_.clear();
+  voxels_.clear();
   raw_.clear();
   pending_.clear();
   is_pending_.clear();
@@ -129,9 +121,9 @@ Cloud TargetAccumulator::cloud() const {
       out.add(p, zero, BeamKind::Hit);
     return out;
   }
-  out.reserve(sums_.size());
-  for (std::size_t i = 0; i < sums_.size(); ++i)
-    out.add((sums_[i] / counts_[i]).cast<float>(), zero, BeamKind::Hit);
+  out.reserve(voxels_.size());
+  for (std::size_t i = 0; i < voxels_.size(); ++i)
+    out.add(voxels_.centroid(static_cast<std::uint32_t>(i)), zero, BeamKind::Hit);
   return out;
 }
 

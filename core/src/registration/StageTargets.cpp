@@ -1,7 +1,6 @@
 #include "StageTargets.h"
 
 #include <algorithm>
-#include <cmath>
 #include <utility>
 
 namespace pvgrid::detail {
@@ -12,13 +11,6 @@ constexpr std::uint32_t kNoVoxel = ~std::uint32_t{0};
 }  // namespace
 
 CentroidLevel::CentroidLevel(double leaf) : leaf_(leaf), inv_leaf_(1.0 / leaf) {}
-
-VoxelKey CentroidLevel::keyOf(const Eigen::Vector3f& p) const {
-  // As voxelCentroids.
-  return {static_cast<std::int32_t>(std::floor(p.x() * inv_leaf_)),
-          static_cast<std::int32_t>(std::floor(p.y() * inv_leaf_)),
-          static_cast<std::int32_t>(std::floor(p.z() * inv_leaf_))};
-}
 
 std::uint32_t CentroidLevel::voxelOf(const VoxelKey& key) {
   const auto [v, inserted] = ids_.findOrInsert(key);
@@ -47,7 +39,7 @@ void CentroidLevel::set(std::uint32_t id, const Eigen::Vector3f& p) {
   remove(id);
   if (!p.allFinite())
     return;
-  const std::uint32_t v = voxelOf(keyOf(p));
+  const std::uint32_t v = voxelOf(leafVoxelOf(p, inv_leaf_));
   sums_[v] += p.cast<double>();
   ++counts_[v];
   inputs_[id] = p;

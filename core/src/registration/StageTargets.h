@@ -39,7 +39,6 @@ class CentroidLevel {
   const std::vector<Eigen::Vector3f>& points();
 
  private:
-  VoxelKey keyOf(const Eigen::Vector3f& p) const;
   std::uint32_t voxelOf(const VoxelKey& key);
   void touch(std::uint32_t v);
 

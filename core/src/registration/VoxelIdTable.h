@@ -4,15 +4,25 @@
 // std::unordered_map for the matcher's clouds (no node per entry, one probe sequence in two flat
 // arrays). Keys are exact; the table doubles when half full.
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <utility>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "pvgrid/map/VoxelKey.h"
 
 namespace pvgrid::detail {
+
+/// The voxel of `p` among voxels of 1 / inv_leaf metres (floor of each coordinate / leaf).
+inline VoxelKey leafVoxelOf(const Eigen::Vector3f& p, double inv_leaf) {
+  return {static_cast<std::int32_t>(std::floor(p.x() * inv_leaf)),
+          static_cast<std::int32_t>(std::floor(p.y() * inv_leaf)),
+          static_cast<std::int32_t>(std::floor(p.z() * inv_leaf))};
+}
 
 class VoxelIdTable {
  public:
