@@ -1,6 +1,5 @@
 #include "pvgrid/analysis/Metrics.h"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -23,10 +22,8 @@ class CellSet {
   static constexpr double kMaxBitmapCells = double(std::uint64_t(1) << 27);  // 16 MiB of bits
 
   explicit CellSet(const std::vector<VoxelKey>& keys) {
-    for (const VoxelKey& k : keys) {
-      box_.min = {std::min(box_.min.x, k.x), std::min(box_.min.y, k.y), std::min(box_.min.z, k.z)};
-      box_.max = {std::max(box_.max.x, k.x), std::max(box_.max.y, k.y), std::max(box_.max.z, k.z)};
-    }
+    for (const VoxelKey& k : keys)
+      box_.include(k);
     dense_ = !box_.isEmpty() && box_.volumeCells() <= kMaxBitmapCells;
     if (dense_) {
       nx_ = std::int64_t(box_.max.x) - box_.min.x + 1;

@@ -209,11 +209,7 @@ CellCounts VoxelGrid::counts() const {
 CellBox VoxelGrid::bounds() const {
   CellBox box;
   for (const Block& block : blocks_) {
-    block.forEachObserved([&](int offset, float) {
-      const VoxelKey k = cellKeyOf(block.key(), offset);
-      box.min = {std::min(box.min.x, k.x), std::min(box.min.y, k.y), std::min(box.min.z, k.z)};
-      box.max = {std::max(box.max.x, k.x), std::max(box.max.y, k.y), std::max(box.max.z, k.z)};
-    });
+    block.forEachObserved([&](int offset, float) { box.include(cellKeyOf(block.key(), offset)); });
   }
   return box;
 }

@@ -3,6 +3,7 @@
 /// The probabilistic voxel grid: sparse 8^3-cell blocks in a hash index, unbounded extent,
 /// log-odds per observed cell and "unknown" kept distinct from "observed at p = 0.5".
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -49,6 +50,11 @@ struct CellBox {
   /// Largest index per axis.
   VoxelKey max{std::numeric_limits<std::int32_t>::min(), std::numeric_limits<std::int32_t>::min(),
                std::numeric_limits<std::int32_t>::min()};
+  /// Grows the box to hold `k`.
+  void include(const VoxelKey& k) {
+    min = {std::min(min.x, k.x), std::min(min.y, k.y), std::min(min.z, k.z)};
+    max = {std::max(max.x, k.x), std::max(max.y, k.y), std::max(max.z, k.z)};
+  }
   /// True when the box holds no cell (min > max on any axis, e.g. as default-constructed).
   bool isEmpty() const { return min.x > max.x || min.y > max.y || min.z > max.z; }
   /// Number of cells inside (0 when empty).
