@@ -123,6 +123,27 @@ std::vector<BenchCase> benchAgainstOctomap(const BenchInput& input, double resol
                                            const BenchRunOptions& run) {
   if (run.runs < 1)
     throw InvalidArgument("--runs must be at least 1, got " + std::to_string(run.runs));
+  // OctoMap keys reach +-32768 cells: beyond, its ray casting warns and drops rays, and the two
+  // maps would differ for that reason alone.
+  const double reach = 32768.0 * resolution;
+  for (const Cloud& cloud : input.clouds) {
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+      if (cloud.kinds[i] != BeamKind::Hit)
+        continue;
+      Eigen::Vector3f end = cloud.points[i];
+      const Eigen::Vector3f d = end - cloud.origins[i];
+      if (run.max_range > 0.0 && d.norm() > run.max_range)
+        end = cloud.origins[i] + d.normalized() * static_cast<float>(run.max_range);
+      const double far =
+          std::max(cloud.origins[i].cwiseAbs().maxCoeff(), end.cwiseAbs().maxCoeff());
+      if (!(far < reach)) {
+        throw InvalidArgument("'" + input.name + "': a beam reaches " + std::to_string(far) +
+                              " m along an axis, beyond OctoMap's +-" + std::to_string(reach) +
+                              " m at " + std::to_string(resolution) +
+                              " m cells (use --max-range or a coarser --resolution)");
+      }
+    }
+  }
   std::vector<octomap::Pointcloud> hits;
   for (const Cloud& cloud : input.clouds)
     hits.push_back(octomapHits(cloud));

@@ -16,6 +16,7 @@
 #include "TerminalProgress.h"
 #include "pvgrid/Error.h"
 #include "pvgrid/io/DatasetReader.h"
+#include "pvgrid/map/OccupancyOptions.h"
 
 #ifdef PVGRID_CLI_WITH_OCTOMAP_BENCH
 #include "BenchRun.h"
@@ -99,6 +100,11 @@ int runBench(const ParsedArgs& args) {
   const std::vector<double> resolutions = numberListOf(args, "resolution", {});
   if (resolutions.empty())
     throw InvalidArgument("missing --resolution R (for example 0.05,0.1,0.2)");
+  for (double r : resolutions) {
+    OccupancyOptions check;  // rejected before any work (OctoMap crashes on r <= 0)
+    check.resolution = r;
+    check.validate();
+  }
   std::vector<int> threads;
   for (double t : numberListOf(args, "threads", {1})) {
     if (t < 1 || t > 256 || std::floor(t) != t)

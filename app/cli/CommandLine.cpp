@@ -2,9 +2,13 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <sstream>
+#include <string>
+#include <system_error>
 
 #include "pvgrid/Error.h"
 
@@ -56,11 +60,26 @@ std::optional<double> ParsedArgs::number(const std::string& name) const {
 }
 
 std::optional<long long> ParsedArgs::integer(const std::string& name) const {
-  const auto v = number(name);
-  if (!v)
+  const auto text = value(name);
+  if (!text)
     return std::nullopt;
-  if (std::floor(*v) != *v) {
-    throw InvalidArgument("--" + name + ": expected an integer, found '" + *value(name) + "'");
+  // Plain digits are read exactly (a double would round seeds above 2^53).
+  long long exact = 0;
+  const char* first = text->data();
+  const char* last = first + text->size();
+  const auto [end, error] =
+      std::from_chars(first + (!text->empty() && text->front() == '+' ? 1 : 0), last, exact);
+  if (!text->empty() && end == last && error == std::errc())
+    return exact;
+  if (end == last && error == std::errc::result_out_of_range) {
+    throw InvalidArgument("--" + name + ": expected an integer from " +
+                          std::to_string(std::numeric_limits<long long>::min()) + " to " +
+                          std::to_string(std::numeric_limits<long long>::max()) + ", found '" +
+                          *text + "'");
+  }
+  const auto v = number(name);  // 1e3 and the like
+  if (std::floor(*v) != *v || std::fabs(*v) > 9007199254740992.0) {
+    throw InvalidArgument("--" + name + ": expected an integer, found '" + *text + "'");
   }
   return static_cast<long long>(*v);
 }

@@ -63,6 +63,7 @@ int describeMapFile(const std::string& path, bool json) {
                           {"max", {box.max.x, box.max.y, box.max.z}}};
     } else {
       j["bounds"] = nullptr;
+      j["cell_bounds"] = nullptr;
     }
     j["sweeps"] = grid.sweepCount();
     j["options"] = optionsJson(grid.options());

@@ -177,7 +177,7 @@ Command registerCommand() {
       "fitness (m^2, null without correspondences), converged, accepted, reason, iterations,\n"
       "inlier_share, pose ([x, y, z, roll, pitch, yaw], metres and degrees), covariance (36\n"
       "numbers, row-major, over x, y, z, roll, pitch, yaw as a local perturbation), method,\n"
-      "source_points and target_points.";
+      "solver, source_points and target_points.";
   c.options = {
       {"init", "T",
        "initial guess: 16 comma-separated numbers (row-major 4x4) or x,y,z,roll,pitch,yaw "

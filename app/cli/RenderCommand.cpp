@@ -3,6 +3,8 @@
 //               [--camera P] [--size WxH] [--resolution R] [--steps] [--side-by-side] ...
 // Renders pictures of a dataset or a map file headlessly (OSMesa, no X server needed).
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -85,6 +87,16 @@ int runRender(const ParsedArgs& args) {
 
   // Check every option before the (possibly long) load.
   const bool steps = args.has("steps");
+  if (!steps) {
+    // Only PNG is written: any other name (a map, a .jpg) would get PNG bytes under it.
+    std::string extension = std::filesystem::path(*out).extension().string();
+    std::transform(extension.begin(), extension.end(), extension.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (extension != ".png")
+      throw InvalidArgument("--out: expected an image name ending in .png, found '" + *out + "'");
+  } else if (std::filesystem::exists(*out) && !std::filesystem::is_directory(*out)) {
+    throw InvalidArgument("--out with --steps: expected a folder, found the file '" + *out + "'");
+  }
   const bool side_by_side = args.has("side-by-side");
   const auto view_text = args.value("view");
   RenderOptions render;
@@ -165,7 +177,10 @@ int runRender(const ParsedArgs& args) {
   StepState state;
 
   if (steps) {
-    std::filesystem::create_directories(*out);
+    std::error_code ec;
+    std::filesystem::create_directories(*out, ec);
+    if (!std::filesystem::is_directory(*out))
+      throw FileError(*out, "create folder", ec.message());
     for (int k = 0; k <= last; ++k) {
       step_to(k, state);
       data.stops = {static_cast<std::size_t>(k)};

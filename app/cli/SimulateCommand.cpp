@@ -82,6 +82,11 @@ int runSimulate(const ParsedArgs& args) {
   options.seed = seedOption(args);
 
   const Scene scene = readSceneJson(scene_path);
+  if (scene.stops.empty()) {
+    throw InvalidArgument("cannot simulate '" + scene_path +
+                          "': its \"stops\" list is empty (a scene file may omit stops, but "
+                          "simulating needs at least one)");
+  }
   TerminalProgress progress;
   const Dataset dataset = simulateDataset(scene, options, progress);
   progress.update(1.0, "writing dataset");

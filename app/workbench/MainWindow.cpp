@@ -11,9 +11,11 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
 #include <QSurfaceFormat>
+#include <QTimer>
 
 #include <tuple>
 
@@ -50,7 +52,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 
   panels_menu_ = new QMenu(tr("&Panels"), this);
   stepper_ = new StepperPanel(*session_, this);
-  addDock(stepper_, tr("Registration steps"), "stepperDock", Qt::BottomDockWidgetArea);
+  QDockWidget* stepper_dock =
+      addDock(stepper_, tr("Registration steps"), "stepperDock", Qt::BottomDockWidgetArea);
   threshold_ = new ThresholdPanel(*session_, *views_, this);
   QDockWidget* inspect =
       addDock(threshold_, tr("Threshold"), "thresholdDock", Qt::RightDockWidgetArea);
@@ -59,12 +62,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
       addDock(registration_, tr("Registration"), "registrationDock", Qt::RightDockWidgetArea);
   slice_view_ = new SliceView2D(this);  // the slice panel draws into it
   slice_ = new SlicePanel(*session_, *views_, *slice_view_, this);
-  addDock(slice_view_, tr("Slice view"), "sliceViewDock", Qt::BottomDockWidgetArea);
+  QDockWidget* slice_view_dock =
+      addDock(slice_view_, tr("Slice view"), "sliceViewDock", Qt::BottomDockWidgetArea);
   pick_ = new CellPickPanel(*session_, *views_, this);
   layers_ = new MapLayersPanel(*session_, *views_, this);
   connect(pick_, &CellPickPanel::cellPicked, layers_, &MapLayersPanel::setPickedCell);
-  addDock(poses_ = new PosesPanel(*session_, this), tr("Poses"), "posesDock",
-          Qt::BottomDockWidgetArea);
+  QDockWidget* poses_dock = addDock(poses_ = new PosesPanel(*session_, this), tr("Poses"),
+                                    "posesDock", Qt::BottomDockWidgetArea);
+
   plots_ = new PlotsPanel(*session_, this);
   // Two tabbed groups on the right: looking at the map, and running the registration.
   for (const auto& [panel, title, name] :
@@ -98,7 +103,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   buildMenus();
   QSettings settings;
   restoreGeometry(settings.value("window/geometry").toByteArray());
-  restoreState(settings.value("window/state").toByteArray());
+  if (!restoreState(settings.value("window/state").toByteArray())) {
+    // First start: the pose table has the most columns, so it gets the largest share of the
+    // bottom row (once the window is laid out; the user's own layout is kept after that).
+    QTimer::singleShot(0, this, [this, stepper_dock, slice_view_dock, poses_dock] {
+      resizeDocks({stepper_dock, slice_view_dock, poses_dock}, {5, 3, 6}, Qt::Horizontal);
+      resizeDocks({poses_dock}, {height() / 4}, Qt::Vertical);  // the 3D views keep the most
+    });
+  }
   refreshStatus();
 }
 
@@ -108,7 +120,18 @@ QDockWidget* MainWindow::addDock(QWidget* panel, const QString& title, const cha
                                  Qt::DockWidgetArea area) {
   auto* dock = new QDockWidget(title, this);
   dock->setObjectName(name);
-  dock->setWidget(panel);
+  if (area == Qt::RightDockWidgetArea) {
+    // The right column stacks two tab groups of tall panels: in a scroll area a panel can be
+    // made smaller than its layout's minimum (scroll bars then), so the column never holds the
+    // window above a small screen's height.
+    auto* scroll = new QScrollArea(dock);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setWidget(panel);
+    dock->setWidget(scroll);
+  } else {
+    dock->setWidget(panel);
+  }
   dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable |
                     QDockWidget::DockWidgetClosable);
   addDockWidget(area, dock);

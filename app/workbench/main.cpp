@@ -5,6 +5,8 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QDir>
+#include <QFileInfo>
 #include <QIcon>
 #include <QSettings>
 #include <QTimer>
@@ -83,6 +85,14 @@ int main(int argc, char** argv) {
       fail(e.what());
     }
     window.resize(w, h);
+  }
+  if (parser.isSet(screenshot)) {
+    // Checked before the (long) registration: only PNG is written, into an existing folder.
+    const QFileInfo target(parser.value(screenshot));
+    if (target.suffix().compare("png", Qt::CaseInsensitive) != 0)
+      fail("--screenshot: expected a file name ending in .png, found '" + target.filePath() + "'");
+    if (!target.absoluteDir().exists())
+      fail("--screenshot: the folder '" + target.absolutePath() + "' does not exist");
   }
   pvgrid::RegistrationOptions options = window.session().registrationOptions();
   if (parser.isSet(filter)) {

@@ -162,6 +162,9 @@ class TestBuildCommand : public QObject {
         {"build", source("sample_data/box-room"), "--out", dir + "/m.pvg", "--origin", "1,2,3"},
         {"bench", cloud, "--against", "bonxai", "--resolution", "0.1"},
         {"bench", cloud, "--against", "octomap"},
+        // Refused before any work (OctoMap itself crashed on a negative resolution).
+        {"bench", cloud, "--against", "octomap", "--resolution", "-0.2", "--runs", "1"},
+        {"bench", cloud, "--against", "octomap", "--resolution", "0", "--runs", "1"},
         {"info", dir + "/missing.pvg"},
     };
     for (const QStringList& args : cases) {

@@ -128,6 +128,23 @@ class TestEvalCommand : public QObject {
     QVERIFY(html.contains("<td>0.87</td>"));
   }
 
+  void aReportThatCannotBeWrittenLeavesTheEarlierOneAsItWas() {
+    const QString dir =
+        QString::fromStdString(pvgrid::test::temporaryDirectory("eval-blocked")) + "/report";
+    QVERIFY(QDir().mkpath(dir + "/report.md"));  // a folder where the Markdown file goes
+    QFile old_plot(dir + "/runtime.png");
+    QVERIFY(old_plot.open(QIODevice::WriteOnly));
+    old_plot.write("an earlier plot");
+    old_plot.close();
+    const pvgrid::test::CliRun run = pvgrid::test::runPvgrid(
+        {"eval", sampleSubset(2), "--resolution", "0.2", "--filters", "odometry", "--report", dir});
+    QCOMPARE(run.exit_code, 1);
+    QVERIFY2(run.err.contains("report.md") && run.err.contains("nothing was written"),
+             qPrintable(run.err));
+    QCOMPARE(contents(dir + "/runtime.png"), QString("an earlier plot"));
+    QVERIFY(!QFile::exists(dir + "/index.html"));
+  }
+
   void evalRejectsAnUnknownFilter() {
     const pvgrid::test::CliRun run = pvgrid::test::runPvgrid(
         {"eval", sampleSubset(3), "--filters", "rbf,kalman", "--report", "/tmp/unused"});

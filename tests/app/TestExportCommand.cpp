@@ -260,6 +260,25 @@ class TestExportCommand : public QObject {
     }
     QCOMPARE(QDir(out).entryList(QDir::Files), QStringList());
   }
+  void renderRefusesAnOutputThatIsNotAPngAndKeepsTheFile() {
+    const QString map = QString::fromStdString(pvg_);
+    const QString victim = dir_ + "/victim.pvg";
+    QFile::remove(victim);
+    QVERIFY(QFile::copy(map, victim));
+    const std::string before = readAll(victim.toStdString());
+    // Rendering a map onto itself (a PNG under a .pvg name) would have destroyed the map.
+    const CliRun onto_map = runPvgrid({"render", victim, "--out", victim, "--size", "64x64"});
+    QCOMPARE(onto_map.exit_code, 1);
+    QVERIFY2(onto_map.err.contains("expected an image name ending in .png"),
+             qPrintable(onto_map.err));
+    QVERIFY(readAll(victim.toStdString()) == before);
+    // --steps into a path held by a file: a clear error, not an internal one.
+    const CliRun steps = runPvgrid({"render", map, "--steps", "--out", victim});
+    QCOMPARE(steps.exit_code, 1);
+    QVERIFY2(steps.err.startsWith("pvgrid: error: ") && steps.err.contains("expected a folder"),
+             qPrintable(steps.err));
+    QVERIFY(readAll(victim.toStdString()) == before);
+  }
 };
 
 QTEST_APPLESS_MAIN(TestExportCommand)

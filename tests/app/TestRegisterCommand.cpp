@@ -3,6 +3,7 @@
 
 #include <QFile>
 #include <QJsonArray>
+#include <QJsonDocument>
 #include <QJsonObject>
 #include <QTextStream>
 
@@ -84,6 +85,34 @@ class TestRegisterCommand : public QObject {
     QVERIFY(std::abs(t[11].toDouble() - ez) < 0.003);
     // R(1, 0) = sin(-yaw).
     QVERIFY(std::abs(t[4].toDouble() + s) < std::sin(0.1 * M_PI / 180.0));
+  }
+
+  void aSinglePlaneIsReportedAsDegenerateWithEitherSolver() {
+    // Point-to-plane on one plane leaves x, y and yaw free: PCL's step became NaN and its k-d
+    // tree aborted the process. Both solvers now answer, and the match is not accepted.
+    const QString dir = QString::fromStdString(pvgrid::test::temporaryDirectory("register-plane"));
+    const QString plane = dir + "/plane.xyz";
+    QFile out(plane);
+    QVERIFY(out.open(QIODevice::WriteOnly | QIODevice::Text));
+    QTextStream points(&out);
+    for (int i = 0; i < 40; ++i) {
+      for (int j = 0; j < 40; ++j)
+        points << 0.1 * i + 0.013 * (j % 3) << ' ' << 0.1 * j + 0.007 * (i % 5) << " 0\n";
+    }
+    out.close();
+    for (const char* solver : {"pcl", "gauss-newton"}) {
+      const Run run = runPvgrid(
+          {"register", plane, plane, "--method", "point-to-plane", "--solver", solver, "--json"});
+      QCOMPARE(run.exit_status, QProcess::NormalExit);
+      QVERIFY2(run.exit_code == 0, qPrintable(QString(solver) + ": " + run.err));
+      const QJsonObject j = QJsonDocument::fromJson(run.out.toUtf8()).object();
+      if (QString(solver) == "pcl") {
+        QCOMPARE(j["converged"].toBool(), false);
+        QVERIFY2(j["reason"].toString().contains("degenerate"), qPrintable(run.out));
+      }
+      for (const QJsonValue& v : j["transform"].toArray())
+        QVERIFY(std::isfinite(v.toDouble()));
+    }
   }
 
   void unknownSolverOrMethodExitsWithOneMessage() {

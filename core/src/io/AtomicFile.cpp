@@ -1,6 +1,8 @@
 #include "pvgrid/io/AtomicFile.h"
 
 #include <atomic>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <system_error>
@@ -78,8 +80,11 @@ void writeFileAtomically(const std::string& path, const std::function<void(std::
   const fs::path temp = temporaryPathFor(path);
   try {
     std::ofstream out(temp, binary ? std::ios::binary | std::ios::trunc : std::ios::trunc);
-    if (!out)
-      throw FileError(path, "write", "cannot create '" + temp.string() + "'");
+    if (!out) {
+      const int error = errno;
+      throw FileError(path, "write",
+                      "cannot create '" + temp.string() + "': " + std::strerror(error));
+    }
     write(out);
     out.flush();
     if (!out)
@@ -98,10 +103,20 @@ void writeFileAtomicallyByPath(const std::string& path,
                                const std::function<void(const std::string&)>& write) {
   checkFolder(path);
   const fs::path temp = temporaryPathFor(path);
+  {
+    // Created here first, so an unwritable place is reported with its reason rather than by
+    // the library writer (PCL, VTK), which prints its own messages.
+    std::ofstream probe(temp, std::ios::binary | std::ios::trunc);
+    if (!probe) {
+      const int error = errno;
+      throw FileError(path, "write",
+                      "cannot create '" + temp.string() + "': " + std::strerror(error));
+    }
+  }
   try {
     write(temp.string());
     std::error_code ec;
-    if (!fs::is_regular_file(temp, ec))
+    if (!fs::is_regular_file(temp, ec) || fs::file_size(temp, ec) == 0)
       throw FileError(path, "write", "nothing was written");
   } catch (...) {
     removeQuietly(temp);

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -37,6 +38,9 @@ std::size_t tokenStart(const std::string& text, std::size_t offset) {
 }  // namespace
 
 std::string readTextFile(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw FileError(path, "open", "it is a folder, not a file");
   std::ifstream in(path, std::ios::binary);
   if (!in)
     throw FileError(path, "open", "no such file or not readable");

@@ -172,6 +172,31 @@ void checkPcdHeader(const std::string& path) {
         std::to_string(points * point_step) + " bytes of binary points after the header",
         std::to_string(h.remaining()) + " bytes (truncated?)");
   }
+  if (data == "ascii") {
+    // PCL reads a word that is not a number as 0 without a word: check every value here.
+    unsigned long long values_per_point = 0;
+    for (std::size_t i = 0; i < fields.size(); ++i)
+      values_per_point += wholeNumber(h, counts[i], "COUNT");
+    std::vector<std::string> values;
+    unsigned long long rows = 0;
+    while (rows < points && h.next(values)) {
+      if (values.empty())
+        continue;
+      if (values.size() != values_per_point) {
+        h.fail(std::to_string(values_per_point) + " values per point (FIELDS with their COUNT)",
+               std::to_string(values.size()));
+      }
+      for (const std::string& w : values) {
+        if (!parseNumber(w) && w != "nan" && w != "NaN")
+          h.fail("a number", describeText(w));
+      }
+      ++rows;
+    }
+    if (rows < points) {
+      h.fail(std::to_string(points) + " points as the header says",
+             std::to_string(rows) + " (truncated?)");
+    }
+  }
   if (data == "binary_compressed") {
     unsigned compressed = 0, uncompressed = 0;
     if (!h.readUint32(compressed) || !h.readUint32(uncompressed) || compressed > h.remaining() ||

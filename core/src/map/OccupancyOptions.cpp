@@ -1,6 +1,7 @@
 #include "pvgrid/map/OccupancyOptions.h"
 
 #include <cmath>
+#include <sstream>
 #include <string>
 
 #include "pvgrid/Error.h"
@@ -10,8 +11,10 @@ namespace {
 
 void require(bool ok, const char* name, double value, const char* allowed) {
   if (!ok) {
-    throw InvalidArgument(std::string("occupancy option ") + name + " = " + std::to_string(value) +
-                          " is out of range (allowed: " + allowed + ")");
+    std::ostringstream text;  // shortest form: 1e-09, not 0.000000
+    text << "occupancy option " << name << " = " << value
+         << " is out of range (allowed: " << allowed << ")";
+    throw InvalidArgument(text.str());
   }
 }
 

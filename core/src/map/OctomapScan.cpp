@@ -44,6 +44,10 @@ class Scanner {
   OctomapFileInfo scan() {
     const std::size_t data_start = readHeader();
     pos_ = data_start;
+    if (info_.nodes == 0 && data_start < data_.size()) {
+      fail("the end of the file after 'size 0' (an empty tree)",
+           std::to_string(data_.size() - data_start) + " more bytes (damaged header?)");
+    }
     if (info_.nodes > 0) {
       if (info_.binary) {
         if (scanBinaryNode(0) == 0)
@@ -100,10 +104,19 @@ class Scanner {
         skipLine(s);
       } else if (token == "id") {
         s >> id;
-      } else if (token == "res") {
-        s >> res;
-      } else if (token == "size") {
-        s >> size;
+      } else if (token == "res" || token == "size") {
+        std::string value;
+        s >> value;
+        std::istringstream number(value);
+        if (token == "res")
+          number >> res;
+        else
+          number >> size;
+        if (number.fail() || !number.eof() || (token == "size" && value.front() == '-')) {
+          fail(std::string(token == "res" ? "a resolution in metres" : "a node count") +
+                   " after '" + token + "'",
+               printable(value));
+        }
       } else {
         skipLine(s);
       }
@@ -114,8 +127,10 @@ class Scanner {
       fail("an 'id' line in the header", "none");
     if (id == "1")
       id = "OcTree";  // liboctomap's deprecated id
-    if (!info_.binary && id != "OcTree") {
-      fail("tree type OcTree (the only .ot type pvgrid reads)", "'" + id + "'");
+    if (id != "OcTree") {
+      fail(std::string("tree type OcTree (the only ") + (info_.binary ? ".bt" : ".ot") +
+               " type pvgrid reads, as liboctomap's OcTree)",
+           "'" + id + "'");
     }
     if (!(std::isfinite(res) && res >= 0.01 && res <= 1.0)) {
       std::ostringstream found;

@@ -157,7 +157,11 @@ MatchResult matchPrepared(PreparedCloud& src, PreparedCloud& tgt, const Pose& in
   result.inlier_share = quality.inlier_share;
   result.covariance = quality.covariance;
 
-  if (!result.converged) {
+  if (alignment.degenerate) {
+    result.reason =
+        "degenerate: the target's surfaces (one plane, or parallel planes) leave a motion "
+        "unconstrained";
+  } else if (!result.converged) {
     result.reason =
         "not converged within " + std::to_string(options.max_iterations) + " iterations";
   } else if (result.inlier_share < options.min_inlier_share) {

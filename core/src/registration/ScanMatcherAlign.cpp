@@ -14,6 +14,7 @@
 
 #include <pcl/registration/gicp.h>
 #include <pcl/registration/icp.h>
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 #include "ScanMatcherDetail.h"
@@ -81,6 +82,29 @@ Alignment run(Registration& registration, const pcl::PointCloud<PointT>& source,
   return result;
 }
 
+/// True when the target's planes leave a direction of motion unconstrained (one plane, or
+/// parallel planes only: its 6x6 point-to-plane information matrix is singular). PCL's
+/// linear least-squares step then produces a non-finite transform and its k-d tree aborts the
+/// process on the moved points, so such a match is not started.
+bool pointToPlaneIsDegenerate(const PclNormalCloud& target) {
+  if (target.empty())
+    return true;
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (const pcl::PointNormal& p : target)
+    centroid += p.getVector3fMap().cast<double>();
+  centroid /= static_cast<double>(target.size());
+  Eigen::Matrix<double, 6, 6> information = Eigen::Matrix<double, 6, 6>::Zero();
+  for (const pcl::PointNormal& p : target) {
+    const Eigen::Vector3d n = p.getNormalVector3fMap().cast<double>();
+    Eigen::Matrix<double, 6, 1> row;
+    row << (p.getVector3fMap().cast<double>() - centroid).cross(n), n;
+    information.noalias() += row * row.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eigen(information);
+  const Eigen::Matrix<double, 6, 1> values = eigen.eigenvalues();
+  return !(values(0) > 1e-9 * values(5));
+}
+
 template <typename Icp>
 void setIcpEpsilons(Icp& icp, const ScanMatcherOptions& options) {
   // PCL's ICP compares the squared translation of an iteration and the cosine of its angle.
@@ -108,6 +132,12 @@ Alignment align(const PclCloud::Ptr& source, const PclCloud::Ptr& target,
     case MatchMethod::PointToPlane: {
       const PclNormalCloud::Ptr source_with = withNormals(*source, source_normals, false);
       const PclNormalCloud::Ptr target_with = withNormals(*target, target_normals, true);
+      if (pointToPlaneIsDegenerate(*target_with)) {
+        Alignment degenerate;  // not converged: the caller keeps the guess
+        degenerate.transform = guess;
+        degenerate.degenerate = true;
+        return degenerate;
+      }
       pcl::IterativeClosestPointWithNormals<pcl::PointNormal, pcl::PointNormal> icp;
       icp.setInputSource(source_with);
       icp.setInputTarget(target_with);

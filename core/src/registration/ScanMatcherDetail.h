@@ -100,6 +100,8 @@ struct Alignment {
   int iterations = 0;
   /// Stopped on the epsilons before max_iterations.
   bool converged = false;
+  /// Not run: the target's planes leave a direction of motion unconstrained.
+  bool degenerate = false;
   /// The transform after each iteration (only with options.keep_iterations).
   std::vector<Eigen::Matrix4d> iteration_transforms;
 };

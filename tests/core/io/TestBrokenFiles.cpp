@@ -9,6 +9,8 @@
 #include "pvgrid/io/DatasetReader.h"
 #include "pvgrid/io/SceneJson.h"
 #include "pvgrid/io/ThreeDtk.h"
+#include "pvgrid/map/MapFiles.h"
+#include "pvgrid/map/OctomapFile.h"
 
 using namespace pvgrid;
 
@@ -30,6 +32,8 @@ void runReader(const std::string& reader, const std::string& path) {
     readThreeDtkPose(path);
   } else if (reader == "frames") {
     readThreeDtkFrames(path);
+  } else if (reader == "map") {
+    readMapFile(path);
   } else {
     QFAIL(("unknown reader in EXPECTED.txt: " + reader).c_str());
   }
@@ -66,6 +70,8 @@ class TestBrokenFiles : public QObject {
     QFETCH(QString, reader);
     QFETCH(QString, file);
     QFETCH(QString, expected);
+    if (reader == "map" && (file.endsWith(".bt") || file.endsWith(".ot")) && !octomapSupported())
+      QSKIP("pvgrid is built without OctoMap");
     std::string message;
     try {
       runReader(reader.toStdString(), corpus(file.toStdString()));

@@ -68,8 +68,8 @@ QString OpenAction::openBlocking(WorkbenchSession& session, const QString& path)
   LoadResult result = load(path, nullProgress());
   if (!result.loaded())
     return result.error;
+  rememberRecent(path);  // before applyTo: its datasetChanged refreshes the recent menu
   result.applyTo(session, path);
-  rememberRecent(path);
   return {};
 }
 
@@ -98,8 +98,8 @@ void OpenAction::open(const QString& path) {
       emit finished(false);
       return;
     }
+    rememberRecent(path);  // before applyTo: its datasetChanged refreshes the recent menu
     result.applyTo(session_, path);
-    rememberRecent(path);
     emit finished(true);
   });
   watcher->setFuture(QtConcurrent::run([path, progress] { return load(path, *progress); }));

@@ -66,10 +66,16 @@ PosesPanel::PosesPanel(WorkbenchSession& session, QWidget* parent)
               session_.setCurrentStep(current.row());
           });
   connect(model_, &PoseTableModel::availabilityChanged, this, &PosesPanel::refreshColumns);
-  connect(&session_, &WorkbenchSession::stepChanged, this, [this](int step) {
+  // The current step's row stays in view, also when its row arrives after the step was set
+  // (steps are shown while the registration is still running).
+  const auto show_current = [this] {
+    const int step = session_.currentStep();
     if (step >= 0 && step < model_->rowCount())
       view_->scrollTo(model_->index(step, 0));
-  });
+  };
+  connect(&session_, &WorkbenchSession::stepChanged, this, show_current);
+  connect(model_, &QAbstractItemModel::rowsInserted, this, show_current);
+  connect(model_, &QAbstractItemModel::modelReset, this, show_current);
   refreshColumns();
 }
 

@@ -29,6 +29,14 @@ struct SceneView::Private {
   vtkNew<vtkRenderer> renderer;
   vtkSmartPointer<vtkCamera> own_camera;
   Aabb bounds;
+  /// What the camera is fitted to (the bounds, and the origin with axes) and whether a scalar
+  /// bar takes the right of the view (SceneSummary).
+  Aabb view_box;
+  bool scalar_bar = false;
+  /// The last fit, redone when the view is resized until the user moves the camera.
+  CameraPreset fit_preset = CameraPreset::Iso;
+  Aabb fit_box;
+  bool auto_fit = false;
   /// Built cloud and voxel layers of recent scenes (stepping back and forth reuses them).
   LayerCache cache{16};
   /// The props each overlay added to the renderer.
@@ -50,6 +58,9 @@ SceneView::SceneView(QWidget* parent) : QWidget(parent), d_(std::make_unique<Pri
   d_->widget = new QVTKOpenGLNativeWidget(this);
   d_->widget->setRenderWindow(d_->window);
   d_->window->AddRenderer(d_->renderer);
+  // The scenes' default background (SceneBuilder), also before any scene is shown: an empty
+  // view is not black.
+  d_->renderer->SetBackground(1.0, 1.0, 1.0);
   d_->own_camera = d_->renderer->GetActiveCamera();
   vtkNew<vtkInteractorStyleTrackballCamera> style;
   d_->window->GetInteractor()->SetInteractorStyle(style);
@@ -58,7 +69,9 @@ SceneView::SceneView(QWidget* parent) : QWidget(parent), d_(std::make_unique<Pri
   vtkNew<vtkCallbackCommand> on_interaction;
   on_interaction->SetClientData(this);
   on_interaction->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
-    emit static_cast<SceneView*>(client)->cameraInteraction();
+    auto* view = static_cast<SceneView*>(client);
+    view->d_->auto_fit = false;  // the user's camera is kept from now on
+    emit view->cameraInteraction();
   });
   d_->window->GetInteractor()->AddObserver(vtkCommand::InteractionEvent, on_interaction);
   vtkNew<vtkCallbackCommand> on_start;
@@ -98,11 +111,17 @@ void SceneView::showScene(const SceneSpec& spec, bool refit) {
     addOverlayProps(entry.first);
   points_ = summary.points;
   d_->bounds = summary.bounds;
+  d_->view_box = summary.view_box;
+  d_->scalar_bar = summary.scalar_bar;
   // A scene without data (a map file alone leaves the cloud view empty) never moves the camera,
   // which linked views share.
   if ((fitted_ && !refit) || summary.bounds.isEmpty()) {
     camera->DeepCopy(saved);
     d_->renderer->ResetCameraClippingRange();
+  } else {
+    d_->fit_preset = spec_.camera;
+    d_->fit_box = summary.view_box;
+    d_->auto_fit = !spec_.view.has_value();
   }
   fitted_ = fitted_ || !summary.bounds.isEmpty();
   render();
@@ -150,14 +169,36 @@ void SceneView::addOverlayProps(const std::string& name) {
 }
 
 void SceneView::setCameraPreset(CameraPreset preset) {
-  if (d_->bounds.isEmpty())
+  fitCameraTo(preset, d_->bounds);
+}
+
+Aabb SceneView::dataBounds() const {
+  return d_->view_box;
+}
+
+void SceneView::fitCameraTo(CameraPreset preset, const Aabb& bounds) {
+  if (bounds.isEmpty())
     return;
   const double aspect =
       static_cast<double>(std::max(1, d_->widget->width())) / std::max(1, d_->widget->height());
-  fitCamera(*d_->renderer->GetActiveCamera(), preset, d_->bounds, aspect);
+  // As the scene builder fits: the scalar bar's part of the view is kept free.
+  fitSceneCamera(*d_->renderer->GetActiveCamera(), viewDirection(preset), viewUp(preset), bounds,
+                 aspect, d_->scalar_bar, false);
   d_->renderer->ResetCameraClippingRange();
   render();
   emit cameraInteraction();
+  d_->fit_preset = preset;
+  d_->fit_box = bounds;
+  d_->auto_fit = true;
+}
+
+void SceneView::resizeEvent(QResizeEvent* event) {
+  QWidget::resizeEvent(event);
+  // A fit is for one aspect ratio: while the user has not moved the camera, a new size (the
+  // window laid out, a dock resized) gets the same fit again. A view that uses another view's
+  // camera leaves that to the other.
+  if (d_->auto_fit && d_->renderer->GetActiveCamera() == d_->own_camera.GetPointer())
+    fitCameraTo(d_->fit_preset, d_->fit_box);
 }
 
 void SceneView::shareCamera(SceneView* other) {

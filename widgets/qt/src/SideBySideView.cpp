@@ -65,9 +65,15 @@ void SideBySideView::setCamerasLinked(bool linked) {
 }
 
 void SideBySideView::setCameraPreset(CameraPreset preset) {
-  cloud_view_->setCameraPreset(preset);
-  if (!linked_)
+  if (!linked_) {
+    cloud_view_->setCameraPreset(preset);
     map_view_->setCameraPreset(preset);
+    return;
+  }
+  // One camera for both views: fitted to both views' data, so neither is cut off.
+  Aabb both = cloud_view_->dataBounds();
+  both.extend(map_view_->dataBounds());
+  cloud_view_->fitCameraTo(preset, both);
   map_view_->render();
 }
 
@@ -122,7 +128,8 @@ SceneSpec SideBySideView::mapScene(int step) const {
 }
 
 void SideBySideView::showStep(int step, bool refit) {
-  cloud_view_->showScene(cloudScene(step), refit);
+  const SceneSpec cloud_scene = cloudScene(step);
+  cloud_view_->showScene(cloud_scene, refit);
   const SceneSpec map_scene = mapScene(step);
   const std::shared_ptr<const VoxelGrid> map =
       map_scene.voxels.empty() ? nullptr : map_scene.voxels.front().grid;
@@ -141,6 +148,15 @@ void SideBySideView::showStep(int step, bool refit) {
     counted_ = {map, range_, max_z_};
   }
   map_view_->showScene(map_scene, refit);
+  if (linked_ && (refit || !fitted_both_)) {
+    // Each view fitted the shared camera to its own data: fit it to both.
+    Aabb both = cloud_view_->dataBounds();
+    both.extend(map_view_->dataBounds());
+    if (!both.isEmpty()) {
+      cloud_view_->fitCameraTo(cloud_scene.camera, both);
+      fitted_both_ = true;
+    }
+  }
 }
 
 }  // namespace pvgrid::widgets

@@ -167,21 +167,29 @@ SceneSummary SceneBuilder::populate(vtkRenderer& renderer, const SceneSpec& spec
   Aabb view_box = summary.bounds;
   if (spec.show_axes)
     view_box.extend(Eigen::Vector3d::Zero());
-  double aspect = static_cast<double>(std::max(1, viewport_width)) / std::max(1, viewport_height);
-  vtkCamera& camera = *renderer.GetActiveCamera();
+  const double aspect =
+      static_cast<double>(std::max(1, viewport_width)) / std::max(1, viewport_height);
   const Eigen::Vector3d direction = spec.view ? spec.view->direction : viewDirection(spec.camera);
   const Eigen::Vector3d up = spec.view ? spec.view->up : viewUp(spec.camera);
-  if (have_bar) {
-    // The scalar bar takes the right 16 % of the viewport: fit the data into the rest and
-    // move the picture's centre left by as much.
-    aspect *= 1.0 - kScalarBarShare;
-    fitCameraAlong(camera, direction, up, view_box, aspect, spec.parallel_projection);
-    camera.SetWindowCenter(kScalarBarShare, 0.0);
-  } else {
-    fitCameraAlong(camera, direction, up, view_box, aspect, spec.parallel_projection);
-  }
+  fitSceneCamera(*renderer.GetActiveCamera(), direction, up, view_box, aspect, have_bar,
+                 spec.parallel_projection);
+  summary.view_box = view_box;
+  summary.scalar_bar = have_bar;
   renderer.ResetCameraClippingRange();
   return summary;
+}
+
+void fitSceneCamera(vtkCamera& camera, const Eigen::Vector3d& direction, const Eigen::Vector3d& up,
+                    const Aabb& box, double aspect, bool scalar_bar, bool parallel) {
+  if (scalar_bar) {
+    // The scalar bar takes the right 16 % of the viewport: fit the data into the rest and
+    // move the picture's centre left by as much.
+    fitCameraAlong(camera, direction, up, box, aspect * (1.0 - kScalarBarShare), parallel);
+    camera.SetWindowCenter(kScalarBarShare, 0.0);
+  } else {
+    fitCameraAlong(camera, direction, up, box, aspect, parallel);
+    camera.SetWindowCenter(0.0, 0.0);
+  }
 }
 
 }  // namespace pvgrid

@@ -1,11 +1,14 @@
 #include "pvgrid/scene/Report.h"
 
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 #include "Plot.h"
 #include "pvgrid/Error.h"
@@ -185,10 +188,11 @@ std::vector<std::string> writeReport(const ReportInput& input, const std::string
   std::filesystem::create_directories(root, ec);
   if (!std::filesystem::is_directory(root))
     throw FileError(dir, "create", ec.message());
-  std::vector<std::string> written;
+  // Everything is rendered first and written only once every target is known to be writable,
+  // so a report that cannot be written leaves an earlier report in `dir` as it was.
+  std::vector<std::pair<std::string, RgbImage>> plots_out;
   const auto png = [&](const std::string& name, const PlotSpec& spec) {
-    writePng(renderPlot(spec), (root / name).string());
-    written.push_back(name);
+    plots_out.emplace_back(name, renderPlot(spec));
   };
 
   const bool truth = !input.runs.empty() && hasTruth(input.runs.front());
@@ -324,10 +328,25 @@ std::vector<std::string> writeReport(const ReportInput& input, const std::string
     html << "<li>" << optionsText(run.options) << "</li>\n";
   }
   html << "</ul>\n</body></html>\n";
-  writeText(root / "report.md", md.str());
-  writeText(root / "index.html", html.str());
+  std::vector<std::string> written;
+  for (const auto& [name, image] : plots_out)
+    written.push_back(name);
   written.push_back("report.md");
   written.push_back("index.html");
+  if (::access(root.c_str(), W_OK) != 0)
+    throw FileError(dir, "write the report into",
+                    "the folder is not writable; nothing was written");
+  for (const std::string& name : written) {
+    const std::filesystem::path target = root / name;
+    if (std::filesystem::exists(target) && !std::filesystem::is_regular_file(target)) {
+      throw FileError(target.string(), "write",
+                      "something other than a file is in the way; nothing was written");
+    }
+  }
+  for (const auto& [name, image] : plots_out)
+    writePng(image, (root / name).string());
+  writeText(root / "report.md", md.str());
+  writeText(root / "index.html", html.str());
   return written;
 }
 

@@ -43,6 +43,12 @@ class SceneView : public QWidget {
   std::size_t pointCount() const { return points_; }
   /// Moves the camera to a preset, fitted to the data.
   void setCameraPreset(CameraPreset preset);
+  /// Moves the camera to `preset`, fitted to `bounds` (for example the union of two linked
+  /// views' data); nothing when `bounds` is empty.
+  void fitCameraTo(CameraPreset preset, const Aabb& bounds);
+  /// What the camera of the current scene is fitted to: its data's bounds, with the origin when
+  /// the axes are drawn (empty without data).
+  Aabb dataBounds() const;
   /// Makes this view use `other`'s camera (linked cameras), or its own again with nullptr.
   void shareCamera(SceneView* other);
   /// The renderer (for scene builders and tests).
@@ -72,6 +78,10 @@ class SceneView : public QWidget {
  signals:
   /// The camera moved through user interaction (used to re-render linked views).
   void cameraInteraction();
+
+ protected:
+  /// Fits the camera again for the new size while the user has not moved it.
+  void resizeEvent(QResizeEvent* event) override;
 
  private:
   struct Private;

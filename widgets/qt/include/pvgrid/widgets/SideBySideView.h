@@ -56,6 +56,8 @@ class SideBySideView : public QWidget {
   SceneView* cloud_view_ = nullptr;
   SceneView* map_view_ = nullptr;
   bool linked_ = true;
+  /// True once the shared camera was fitted to both views' data.
+  bool fitted_both_ = false;
   ProbabilityRange range_;
   bool show_free_ = false;
   bool show_unknown_ = false;

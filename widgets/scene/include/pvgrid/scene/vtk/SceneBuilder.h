@@ -7,6 +7,7 @@
 
 #include "pvgrid/scene/SceneSpec.h"
 
+class vtkCamera;
 class vtkRenderer;
 
 namespace pvgrid {
@@ -23,7 +24,17 @@ struct SceneSummary {
   std::size_t voxel_faces = 0;
   /// World bounds of everything drawn.
   Aabb bounds;
+  /// What the camera was fitted to: the bounds, and the origin when the axes are drawn.
+  Aabb view_box;
+  /// True when a scalar bar takes the right part of the viewport.
+  bool scalar_bar = false;
 };
+
+/// Fits `camera` to `box` as SceneBuilder::populate does: looking along `direction` with `up`
+/// (the preset's, or a view of its own), for a viewport of width / height `aspect`; with
+/// `scalar_bar` the data is fitted into the part of the viewport left of the bar.
+void fitSceneCamera(vtkCamera& camera, const Eigen::Vector3d& direction, const Eigen::Vector3d& up,
+                    const Aabb& box, double aspect, bool scalar_bar, bool parallel);
 
 /// Assembles one viewport's props from the builders.
 class SceneBuilder {
