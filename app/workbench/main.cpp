@@ -82,7 +82,7 @@ int main(int argc, char** argv) {
     try {
       pvgrid::parseImageSize(parser.value(size).toStdString(), w, h);
     } catch (const std::exception& e) {
-      fail(e.what());
+      fail(QString("--size: ") + e.what());
     }
     window.resize(w, h);
   }
@@ -113,7 +113,7 @@ int main(int argc, char** argv) {
   try {
     options.validate();
   } catch (const std::exception& e) {
-    fail(e.what());
+    fail(QString(parser.isSet(resolution) ? "--resolution: " : "") + e.what());
   }
   window.session().setRegistrationOptions(options);
   window.registrationPanel().setOptions(options);

@@ -66,6 +66,8 @@ PlotsPanel::PlotsPanel(WorkbenchSession& session, QWidget* parent)
     parts_.push_back(set);
   }
   runtime.chart->addSeries(bars_);
+  // Six parts: a column of names beside the bars stays readable where a row would be cut.
+  runtime.chart->legend()->setAlignment(Qt::AlignRight);
   // The bars sit on category positions 0..n-1; the (hidden) value axis spans the same
   // -0.5..n-0.5 so the current-step line meets its bar.
   categories_ = new QBarCategoryAxis(runtime.chart);
@@ -212,7 +214,8 @@ PlotsPanel::FilterSeries& PlotsPanel::filterSeries(const QString& filter) {
   series.translation = addLine(plot, filter + " [mm]", plot.y);
   series.translation->setPen(QPen(color, 2.0));
   series.rotation = addLine(plot, filter + " [deg]", rotation_axis_);
-  series.rotation->setPen(QPen(color, 1.5, Qt::DashLine));
+  // Lighter as well as dashed: the legend shows colours, not line styles.
+  series.rotation->setPen(QPen(color.lighter(160), 1.5, Qt::DashLine));
   return filters_.emplace(filter, series).first->second;
 }
 
@@ -312,7 +315,11 @@ void PlotsPanel::rescale() {
       filters_.empty()  ? tr("Pose error (no ground truth)")
       : reference_only_ ? tr("Pose difference from the reference poses")
                         : tr("Pose error against ground truth"));
-  plots_[static_cast<int>(Chart::Accuracy)].y->setRange(0.0, 1.05);
+  // 0 to 1 in fifths (ticks at 0.2, 0.4, ...: the values' own range, nothing above 1).
+  QValueAxis* f1_axis = plots_[static_cast<int>(Chart::Accuracy)].y;
+  f1_axis->setRange(0.0, 1.0);
+  f1_axis->setTickCount(6);
+  f1_axis->setLabelFormat("%.1f");
   plots_[static_cast<int>(Chart::Accuracy)].chart->setTitle(
       f1_->count() == 0 ? tr("Accuracy (no ground truth)")
                         : tr("Accuracy of the map after each step"));

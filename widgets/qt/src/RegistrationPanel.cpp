@@ -9,6 +9,9 @@
 #include <QPushButton>
 #include <QTimer>
 
+#include <initializer_list>
+
+#include "pvgrid/map/VoxelGrid.h"
 #include "pvgrid/pose/PoseFilter.h"
 #include "pvgrid/widgets/WorkbenchSession.h"
 
@@ -141,12 +144,32 @@ void RegistrationPanel::refreshState() {
   const int done = session_.completedSteps();
   const bool running = session_.runner().isRunning();
   const double fraction = n ? (done + (running ? session_.runner().stepFraction() : 0.0)) / n : 0.0;
-  progress_->setValue(static_cast<int>(fraction * 100));
+  const bool map_only = n > 0 && !session_.hasSweeps();
+  const std::shared_ptr<const VoxelGrid> map = map_only ? session_.mapAfter(0) : nullptr;
+  if (map) {
+    // A map file alone: nothing to register. The fields show the map's own options, read-only.
+    const OccupancyOptions& o = map->options();
+    resolution_->setValue(o.resolution);
+    mode_->setCurrentText(o.mode == OccupancyMode::Crisp ? "crisp" : "relaxed");
+    hit_->setValue(o.prob_hit);
+    miss_->setValue(o.prob_miss);
+    clamp_min_->setValue(o.clamp_min);
+    clamp_max_->setValue(o.clamp_max);
+    tau_->setValue(o.tau);
+  }
+  for (QWidget* field : std::initializer_list<QWidget*>{filter_, mode_, resolution_, hit_, miss_,
+                                                        clamp_min_, clamp_max_, tau_, epsilon_})
+    field->setEnabled(!map_only);
+  if (showing_map_ && !map_only)
+    setOptions(session_.registrationOptions());  // a dataset again: the session's options
+  showing_map_ = map_only;
+  progress_->setValue(map_only ? 100 : static_cast<int>(fraction * 100));
   cancel_->setEnabled(running);
-  rerun_->setEnabled(n > 0);
-  state_->setText(n == 0    ? tr("nothing open")
-                  : running ? tr("registering step %1 of %2 ...").arg(done + 1).arg(n)
-                            : tr("%1 of %2 steps registered").arg(done).arg(n));
+  rerun_->setEnabled(n > 0 && !map_only);
+  state_->setText(n == 0     ? tr("nothing open")
+                  : map_only ? tr("a map file alone: nothing to register (its options shown)")
+                  : running  ? tr("registering step %1 of %2 ...").arg(done + 1).arg(n)
+                             : tr("%1 of %2 steps registered").arg(done).arg(n));
 }
 
 }  // namespace pvgrid::widgets

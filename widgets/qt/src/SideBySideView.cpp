@@ -85,6 +85,7 @@ SceneSpec SideBySideView::cloudScene(int step) const {
   layer.cloud = session_.stopCloudWorld(step);
   if (!layer.cloud) {
     spec.title = "no sweeps: a map file alone";
+    spec.show_axes = false;  // axes around nothing would be a lone dot
     return spec;
   }
   layer.max_z = max_z_;

@@ -16,7 +16,6 @@ namespace {
 
 /// Margins around the image: tick labels left and below, the colour bar right.
 constexpr double kLeft = 58.0;
-constexpr double kRight = 88.0;
 constexpr double kTop = 10.0;
 constexpr double kBottom = 36.0;
 
@@ -91,6 +90,7 @@ SliceView2D::SliceView2D(QWidget* parent) : QWidget(parent) {
   readout_ = new QLabel(this);
   readout_->setObjectName("sliceReadout");
   readout_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  readout_->setWordWrap(true);  // a narrow dock wraps the readout rather than cutting it
   layout->addWidget(readout_);
   setNote(tr("no slice: open a map"));
 }
@@ -129,9 +129,15 @@ QString SliceView2D::hint() const {
       .arg(slice_->pixel_size, 0, 'g', 3);
 }
 
+double SliceView2D::rightMargin() const {
+  // The colour bar's column: a gap, the bar, its tick, and the widest label ("unknown").
+  const QFontMetricsF metrics(font());
+  return 12.0 + 14.0 + 5.0 + metrics.horizontalAdvance(tr("unknown")) + 6.0;
+}
+
 QRectF SliceView2D::plotRect() const {
   const double bottom = readout_->geometry().top() - 2.0;
-  return QRectF(QPointF(kLeft, kTop), QPointF(width() - kRight, bottom - kBottom));
+  return QRectF(QPointF(kLeft, kTop), QPointF(width() - rightMargin(), bottom - kBottom));
 }
 
 QRectF SliceView2D::imageRect() const {
@@ -251,9 +257,13 @@ void SliceView2D::paintAxes(QPainter& painter, const QRectF& image) const {
 
 void SliceView2D::paintColorBar(QPainter& painter, const QRectF& image) const {
   const QFontMetricsF metrics(painter.font());
-  const double x = width() - kRight + 12.0;
-  const QRectF bar(x, image.top() + metrics.height(), 14.0,
-                   std::max(20.0, image.height() - 2.5 * metrics.height()));
+  const double x = width() - rightMargin() + 12.0;
+  // As tall as the image, but never so short that the five labels overlap (a flat slice).
+  const QRectF plot = plotRect();
+  const double height = std::max(image.height(), std::min(plot.height(), 6.0 * metrics.height()));
+  const double top = std::max(plot.top(), image.center().y() - 0.5 * height);
+  const QRectF bar(x, top + metrics.height(), 14.0,
+                   std::max(20.0, height - 2.5 * metrics.height()));
   const int bands = std::max(2, static_cast<int>(bar.height()));
   for (int k = 0; k < bands; ++k) {
     const double p = (k + 0.5) / bands;

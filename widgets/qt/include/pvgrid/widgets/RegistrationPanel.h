@@ -51,6 +51,8 @@ class RegistrationPanel : public QWidget {
   QProgressBar* progress_ = nullptr;
   QLabel* state_ = nullptr;
   QTimer* poll_ = nullptr;
+  /// True while the fields show a map file's own options (nothing to register).
+  bool showing_map_ = false;
 };
 
 }  // namespace pvgrid::widgets

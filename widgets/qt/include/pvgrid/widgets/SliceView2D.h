@@ -65,6 +65,8 @@ class SliceView2D : public QWidget {
 
  private:
   QRectF plotRect() const;
+  /// Width kept free right of the image for the colour bar and its labels.
+  double rightMargin() const;
   void paintAxes(QPainter& painter, const QRectF& image) const;
   void paintColorBar(QPainter& painter, const QRectF& image) const;
   QString hint() const;
