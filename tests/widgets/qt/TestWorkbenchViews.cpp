@@ -18,6 +18,8 @@
 #include "pvgrid/widgets/ThresholdPanel.h"
 #include "pvgrid/widgets/WorkbenchSession.h"
 
+#include <vtkRenderer.h>
+
 using namespace pvgrid;
 using namespace pvgrid::widgets;
 
@@ -157,6 +159,47 @@ class TestWorkbenchViews : public QObject {
     session_->rerunFrom(done);
     session_->runner().waitForFinished();
     QCOMPARE(session_->completedSteps(), session_->stepCount());
+  }
+
+  void cameraPresetsFitBothViewsDataLeftOfTheScalarBar() {
+    session_->setCurrentStep(session_->stepCount() - 1);
+    // Both views' data (the cloud of the stop and the map) inside the map view, left of its
+    // scalar bar (the right 16 %), for every preset and for a narrow and a wide view.
+    const auto insideTheView = [this](const char* what) {
+      Aabb both = views_->cloudView().dataBounds();
+      both.extend(views_->mapView().dataBounds());
+      QVERIFY(!both.isEmpty());
+      vtkRenderer* renderer = views_->mapView().renderer();
+      const int* size = renderer->GetSize();
+      for (int corner = 0; corner < 8; ++corner) {
+        renderer->SetWorldPoint((corner & 1) ? both.max.x() : both.min.x(),
+                                (corner & 2) ? both.max.y() : both.min.y(),
+                                (corner & 4) ? both.max.z() : both.min.z(), 1.0);
+        renderer->WorldToDisplay();
+        const double* d = renderer->GetDisplayPoint();
+        QVERIFY2(d[0] >= 0.0 && d[0] <= 0.84 * size[0] && d[1] >= 0.0 && d[1] <= size[1],
+                 qPrintable(QString("%1: corner %2 at (%3, %4) in %5 x %6")
+                                .arg(what)
+                                .arg(corner)
+                                .arg(d[0])
+                                .arg(d[1])
+                                .arg(size[0])
+                                .arg(size[1])));
+      }
+    };
+    for (CameraPreset preset :
+         {CameraPreset::Top, CameraPreset::Front, CameraPreset::Side, CameraPreset::Iso}) {
+      views_->setCameraPreset(preset);
+      insideTheView(cameraPresetName(preset));
+    }
+    // A new size (a dock dragged, the window laid out) fits again while the camera is untouched.
+    views_->setCameraPreset(CameraPreset::Top);
+    views_->resize(500, 700);
+    QCoreApplication::processEvents();
+    insideTheView("top, after a resize to 500 x 700");
+    views_->resize(800, 400);
+    QCoreApplication::processEvents();
+    insideTheView("top, back at 800 x 400");
   }
 
   void steppingStaysInsideTheTimeline() {
