@@ -149,48 +149,18 @@ std::vector<BenchCase> benchAgainstOctomap(const BenchInput& input, double resol
     hits.push_back(octomapHits(cloud));
 
   const OccupancyOptions base = optionsFor(resolution, 1, run);
-  const int octomap_runs = run.octomap_runs < 0 ? run.runs : run.octomap_runs;
-  // The runs of both sides alternate (OctoMap, then pvgrid with each thread count, per round;
-  // round 0 is the warm-up): on a shared machine the speed of the host drifts over tens of
-  // seconds, and timing one side after the other would put that drift into the ratio.
-  struct Side {
-    OccupancyOptions options;
-    std::unique_ptr<VoxelGrid> grid;
-    std::vector<double> wall;
-    std::vector<double> cpu;
-    std::size_t ray_steps = 0;
-    double scaling_before = 0.0;
-  };
-  std::vector<Side> sides(threads.size());
-  for (std::size_t i = 0; i < threads.size(); ++i) {
-    sides[i].options = optionsFor(resolution, threads[i], run);
-    sides[i].scaling_before = coreScaling(threads[i]);
-  }
   std::unique_ptr<octomap::OcTree> tree;
   std::vector<double> octomap_wall;
   std::vector<double> octomap_cpu;
-  for (int r = 0; r <= std::max(run.runs, octomap_runs); ++r) {
-    if (r <= octomap_runs) {
-      tree.reset();
-      const Stopwatch watch;
-      tree = buildOctomap(input, hits, base);
-      const Timing t = watch.stop();
-      if (r > 0) {
-        octomap_wall.push_back(t.wall);
-        octomap_cpu.push_back(t.cpu);
-      }
-    }
-    if (r > run.runs)
-      continue;
-    for (Side& side : sides) {
-      side.grid.reset();
-      const Stopwatch watch;
-      side.grid = buildPvgrid(input, side.options, side.ray_steps);
-      const Timing t = watch.stop();
-      if (r > 0) {
-        side.wall.push_back(t.wall);
-        side.cpu.push_back(t.cpu);
-      }
+  const int octomap_runs = run.octomap_runs < 0 ? run.runs : run.octomap_runs;
+  for (int r = 0; r <= octomap_runs; ++r) {
+    tree.reset();
+    const Stopwatch watch;
+    tree = buildOctomap(input, hits, base);
+    const Timing t = watch.stop();
+    if (r > 0) {
+      octomap_wall.push_back(t.wall);
+      octomap_cpu.push_back(t.cpu);
     }
   }
   std::size_t octomap_rss = 0;
@@ -198,16 +168,24 @@ std::vector<BenchCase> benchAgainstOctomap(const BenchInput& input, double resol
     octomap_rss = peakRssGrowthInChild([&] { buildOctomap(input, hits, base); });
 
   std::vector<BenchCase> cases;
-  for (std::size_t i = 0; i < threads.size(); ++i) {
-    const int thread_count = threads[i];
-    Side& side = sides[i];
-    const OccupancyOptions& options = side.options;
-    const std::unique_ptr<VoxelGrid>& grid = side.grid;
-    const std::vector<double>& wall = side.wall;
-    const std::vector<double>& cpu = side.cpu;
+  for (int thread_count : threads) {
+    const OccupancyOptions options = optionsFor(resolution, thread_count, run);
+    std::unique_ptr<VoxelGrid> grid;
+    std::vector<double> wall;
+    std::vector<double> cpu;
     BenchCase c;
-    c.ray_steps = side.ray_steps;
-    c.core_scaling = std::min(side.scaling_before, coreScaling(thread_count));
+    const double scaling_before = coreScaling(thread_count);
+    for (int r = 0; r <= run.runs; ++r) {
+      grid.reset();
+      const Stopwatch watch;
+      grid = buildPvgrid(input, options, c.ray_steps);
+      const Timing t = watch.stop();
+      if (r > 0) {
+        wall.push_back(t.wall);
+        cpu.push_back(t.cpu);
+      }
+    }
+    c.core_scaling = std::min(scaling_before, coreScaling(thread_count));
     if (run.measure_rss) {
       c.pvgrid_peak_rss = peakRssGrowthInChild([&] {
         std::size_t steps = 0;
