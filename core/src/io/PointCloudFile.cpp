@@ -1,6 +1,7 @@
 #include "pvgrid/io/PointCloudFile.h"
 
 #include <pcl/PCLPointCloud2.h>
+#include <pcl/console/print.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/io/ply_io.h>
 #include <pcl/point_cloud.h>
@@ -129,11 +130,17 @@ Cloud readWithPcl(const std::string& path, bool ply, const Eigen::Vector3f& orig
   }
   pcl::PCLPointCloud2 blob;
   int status = -1;
+  // PCL warns about every PLY element it does not use ("property 'float32 focal' of element
+  // 'camera' is not handled", even in files it wrote): only its errors are shown.
+  const pcl::console::VERBOSITY_LEVEL verbosity = pcl::console::getVerbosityLevel();
+  pcl::console::setVerbosityLevel(pcl::console::L_ERROR);
   try {
     status = ply ? pcl::io::loadPLYFile(path, blob) : pcl::io::loadPCDFile(path, blob);
   } catch (const std::exception& e) {
+    pcl::console::setVerbosityLevel(verbosity);
     throw ParseError(path, 0, 0, std::string("a valid ") + format + " file", e.what());
   }
+  pcl::console::setVerbosityLevel(verbosity);
   if (status < 0) {
     throw ParseError(path, 0, 0, std::string("a valid ") + format + " file",
                      "content PCL cannot read (see its message above)");

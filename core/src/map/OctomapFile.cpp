@@ -7,9 +7,11 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <iterator>
 #include <memory>
 #include <sstream>
+#include <streambuf>
 
 #include <octomap/AbstractOcTree.h>
 #include <octomap/OcTree.h>
@@ -102,9 +104,38 @@ OccupancyOptions optionsFor(double resolution, float min_l, float max_l) {
   return o;
 }
 
+/// Silences liboctomap's progress messages ("Reading octree type OcTree", "Done (N nodes)" on
+/// std::cerr, " done." on std::clog) while it reads or writes: pvgrid reports its own errors,
+/// and its output stays its own. (Other threads' output to these streams in that time is
+/// dropped too; the core itself never writes to them.)
+class QuietOctomap {
+ public:
+  QuietOctomap()
+      : saved_err_(std::cerr.rdbuf(&null_)),
+        saved_log_(std::clog.rdbuf(&null_)),
+        saved_out_(std::cout.rdbuf(&null_)) {}
+  ~QuietOctomap() {
+    std::cerr.rdbuf(saved_err_);
+    std::clog.rdbuf(saved_log_);
+    std::cout.rdbuf(saved_out_);
+  }
+  QuietOctomap(const QuietOctomap&) = delete;
+  QuietOctomap& operator=(const QuietOctomap&) = delete;
+
+ private:
+  struct NullBuffer : std::streambuf {
+    int overflow(int c) override { return traits_type::not_eof(c); }
+  };
+  NullBuffer null_;
+  std::streambuf* saved_err_;
+  std::streambuf* saved_log_;
+  std::streambuf* saved_out_;
+};
+
 std::unique_ptr<octomap::OcTree> readTree(const std::string& path, const std::string& data,
                                           const detail::OctomapFileInfo& info) {
   std::istringstream in(data, std::ios::in | std::ios::binary);
+  const QuietOctomap quiet;
   if (info.binary) {
     auto tree = std::make_unique<octomap::OcTree>(info.resolution);
     if (!tree->readBinary(in))
@@ -126,6 +157,7 @@ bool octomapSupported() {
 }
 
 void writeOctomapBt(const VoxelGrid& grid, const std::string& path) {
+  const QuietOctomap quiet;
   std::unique_ptr<octomap::OcTree> tree = buildTree(grid, true);
   writeFileAtomically(
       path,
@@ -137,6 +169,7 @@ void writeOctomapBt(const VoxelGrid& grid, const std::string& path) {
 }
 
 void writeOctomapOt(const VoxelGrid& grid, const std::string& path) {
+  const QuietOctomap quiet;
   std::unique_ptr<octomap::OcTree> tree = buildTree(grid, false);
   tree->prune();  // merges only 8 leaf siblings of equal log-odds: no information lost
   writeFileAtomically(
