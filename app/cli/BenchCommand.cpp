@@ -30,9 +30,7 @@ std::vector<double> numberListOf(const ParsedArgs& args, const std::string& name
                                  std::vector<double> fallback) {
   std::vector<double> numbers;
   for (const std::string& text : args.valuesOf(name)) {
-    std::stringstream stream(text);
-    std::string item;
-    while (std::getline(stream, item, ','))
+    for (const std::string& item : splitCommaList(text, "--" + name))
       numbers.push_back(parseNumberList(item, 1, "--" + name).front());
   }
   return numbers.empty() ? fallback : numbers;

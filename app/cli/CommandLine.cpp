@@ -159,12 +159,28 @@ std::string commandHelp(const Command& command) {
   return out.str();
 }
 
+std::vector<std::string> splitCommaList(const std::string& text, const std::string& what) {
+  std::vector<std::string> items;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t comma = text.find(',', start);
+    const std::string item =
+        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    if (item.empty()) {
+      throw InvalidArgument(
+          what + ": expected a comma-separated list without empty items, found '" + text + "'");
+    }
+    items.push_back(item);
+    if (comma == std::string::npos)
+      return items;
+    start = comma + 1;
+  }
+}
+
 std::vector<double> parseNumberList(const std::string& text, std::size_t count,
                                     const std::string& what) {
   std::vector<double> numbers;
-  std::stringstream stream(text);
-  std::string item;
-  while (std::getline(stream, item, ','))
+  for (const std::string& item : splitCommaList(text, what))
     numbers.push_back(toNumber(item, what));
   if (numbers.size() != count) {
     throw InvalidArgument(what + ": expected " + std::to_string(count) +

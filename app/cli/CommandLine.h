@@ -73,6 +73,10 @@ ParsedArgs parseArguments(const Command& command, const std::vector<std::string>
 std::string commandHelp(const Command& command);
 
 /// Parses "A,B,C" into numbers; throws InvalidArgument naming `what` unless there are `count`.
+/// The items of a comma-separated option value; throws InvalidArgument naming `what` when an
+/// item is empty ("0.2,,0.3", a trailing comma) or there is none.
+std::vector<std::string> splitCommaList(const std::string& text, const std::string& what);
+
 std::vector<double> parseNumberList(const std::string& text, std::size_t count,
                                     const std::string& what);
 

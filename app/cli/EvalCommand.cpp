@@ -19,16 +19,7 @@ namespace pvgrid::cli {
 namespace {
 
 std::vector<std::string> filterList(const std::string& text) {
-  std::vector<std::string> filters;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    if (!item.empty())
-      filters.push_back(item);
-  }
-  if (filters.empty())
-    throw InvalidArgument("--filters: expected a comma-separated list such as rbf,brf");
-  return filters;
+  return splitCommaList(text, "--filters (such as rbf,brf)");
 }
 
 int runEval(const ParsedArgs& args) {

@@ -165,6 +165,7 @@ class TestBuildCommand : public QObject {
         // Refused before any work (OctoMap itself crashed on a negative resolution).
         {"bench", cloud, "--against", "octomap", "--resolution", "-0.2", "--runs", "1"},
         {"bench", cloud, "--against", "octomap", "--resolution", "0", "--runs", "1"},
+        {"bench", cloud, "--against", "octomap", "--resolution", "0.2,", "--runs", "1"},
         {"info", dir + "/missing.pvg"},
     };
     for (const QStringList& args : cases) {
