@@ -90,6 +90,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   auto* cursor = new QLabel(this);  // The surface point under the mouse, in either view.
   statusBar()->addWidget(cursor);
   connect(new CursorProbe(*views_, this), &CursorProbe::textChanged, cursor, &QLabel::setText);
+  // A reading belongs to the scene under the mouse: a new step (from the keyboard) clears it.
+  connect(session_, &WorkbenchSession::stepChanged, cursor, &QLabel::clear);
   connect(session_, &WorkbenchSession::stepChanged, this, &MainWindow::refreshStatus);
   connect(session_, &WorkbenchSession::stepCompleted, this, [this] {
     if (ceiling_hidden_)

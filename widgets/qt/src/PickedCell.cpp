@@ -81,6 +81,14 @@ QString pickedCellText(const PickedCell& cell) {
   if (cell.history) {
     lines << QObject::tr("hit by stops: %1").arg(hitStopList(*cell.history));
     lines << QObject::tr("crossed by stops: %1").arg(crossingStopList(*cell.history));
+    if (cell.history->hitStops() == 0 && cell.history->crossingStops() == 0 &&
+        cell.state != CellState::Unknown) {
+      // Observed, though no beam ended in it or crossed it: relaxed integration spread the
+      // hits of neighbouring cells into it (a Gaussian of the range and pose uncertainty).
+      lines << QObject::tr(
+          "(its p comes from hits in neighbouring cells, spread by relaxed "
+          "integration)");
+    }
   } else {
     lines << cell.history_note;
   }
