@@ -7,6 +7,7 @@ add_library(pvgrid_core
   src/io/DatasetManifestReader.cpp
   src/io/DatasetManifestWriter.cpp
   src/io/DatasetReader.cpp
+  src/io/FileBytes.cpp
   src/io/JsonSupport.cpp
   src/io/PointCloudFile.cpp
   src/io/PointCloudHeaders.cpp

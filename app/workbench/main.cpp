@@ -123,9 +123,11 @@ int main(int argc, char** argv) {
     bool ok_max = false;
     const double p_min = parts.value(0).toDouble(&ok_min);
     const double p_max = parts.value(1).toDouble(&ok_max);
-    if (parts.size() != 2 || !ok_min || !ok_max || p_min < 0 || p_max > 1 || p_min > p_max) {
-      fail("--threshold: expected P_MIN:P_MAX with 0 <= P_MIN <= P_MAX <= 1, found '" +
-           parser.value(threshold) + "'");
+    if (parts.size() != 2 || !ok_min || !ok_max || p_min < 0 || p_max > 1 || p_min >= p_max) {
+      fail(
+          "--threshold: expected P_MIN:P_MAX with 0 <= P_MIN < P_MAX <= 1 (cells with P_MIN < p <= "
+          "P_MAX), found '" +
+          parser.value(threshold) + "'");
     }
     window.thresholdPanel().setRange(p_min, p_max);
   }

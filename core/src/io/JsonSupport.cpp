@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "FileBytes.h"
 #include "pvgrid/Error.h"
 #include "pvgrid/Units.h"
 
@@ -38,17 +39,7 @@ std::size_t tokenStart(const std::string& text, std::size_t offset) {
 }  // namespace
 
 std::string readTextFile(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw FileError(path, "open", "it is a folder, not a file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw FileError(path, "open", "no such file or not readable");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad())
-    throw FileError(path, "read");
-  return buffer.str();
+  return readFileBytes(path);
 }
 
 nlohmann::json parseJson(const std::string& text, const std::string& path) {

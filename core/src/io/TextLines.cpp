@@ -8,6 +8,7 @@
 #include <sstream>
 #include <system_error>
 
+#include "FileBytes.h"
 #include "pvgrid/Error.h"
 
 namespace pvgrid::io {
@@ -21,17 +22,6 @@ bool isBlank(char c) {
 /// (form feed and vertical tab included), and DEL.
 bool isBinaryByte(unsigned char c) {
   return (c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7f;
-}
-
-std::string readWholeFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw FileError(path, "open", "no such file or not readable");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad())
-    throw FileError(path, "read");
-  return buffer.str();
 }
 
 }  // namespace
@@ -120,7 +110,7 @@ std::string describeText(std::string_view text) {
   return out + "'";
 }
 
-TextLines::TextLines(std::string path) : path_(std::move(path)), text_(readWholeFile(path_)) {
+TextLines::TextLines(std::string path) : path_(std::move(path)), text_(readFileBytes(path_)) {
   std::size_t line = 1;
   std::size_t line_start = 0;
   for (std::size_t i = 0; i < text_.size(); ++i) {

@@ -16,6 +16,7 @@
 #include <octomap/AbstractOcTree.h>
 #include <octomap/OcTree.h>
 
+#include "../io/FileBytes.h"
 #include "GridRestore.h"
 #include "OctomapScan.h"
 #include "pvgrid/Error.h"
@@ -67,20 +68,6 @@ std::unique_ptr<octomap::OcTree> buildTree(const VoxelGrid& grid, bool max_likel
   });
   tree->updateInnerOccupancy();
   return tree;
-}
-
-std::string readWholeFile(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw FileError(path, "read", "it is a folder");
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw FileError(path, "open",
-                    std::filesystem::exists(path, ec) ? "permission denied?" : "no such file");
-  std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad())
-    throw FileError(path, "read", "reading failed");
-  return data;
 }
 
 /// Default options at `resolution`, clamping bounds widened to hold [min_l, max_l].
@@ -182,7 +169,7 @@ void writeOctomapOt(const VoxelGrid& grid, const std::string& path) {
 }
 
 VoxelGrid readOctomap(const std::string& path, const OctomapReadOptions& options) {
-  const std::string data = readWholeFile(path);
+  const std::string data = io::readFileBytes(path);
   const detail::OctomapFileInfo info = detail::scanOctomapFile(path, data, options.max_cells);
   std::unique_ptr<octomap::OcTree> tree = readTree(path, data, info);
   VoxelGrid grid(optionsFor(tree->getResolution(), info.min_leaf_log_odds, info.max_leaf_log_odds));
