@@ -68,6 +68,17 @@ class Scanner {
     throw ParseError(path_, 0, 0, expected, found);
   }
 
+  /// As fail, naming the header line the stream `s` stands on.
+  [[noreturn]] void failInHeader(std::istream& s, const std::string& expected,
+                                 const std::string& found) const {
+    s.clear();
+    const std::streamoff at = s.tellg();
+    const std::size_t end = at < 0 ? data_.size() : static_cast<std::size_t>(at);
+    const std::size_t line =
+        1 + static_cast<std::size_t>(std::count(data_.begin(), data_.begin() + end, '\n'));
+    throw ParseError(path_, line, 0, expected, found);
+  }
+
   void need(std::size_t bytes, int depth) const {
     if (pos_ + bytes > data_.size()) {
       fail(std::to_string(pos_ + bytes - data_.size()) + " more bytes of node " +
@@ -104,6 +115,14 @@ class Scanner {
         skipLine(s);
       } else if (token == "id") {
         s >> id;
+        if (id == "1")
+          id = "OcTree";  // liboctomap's deprecated id
+        if (id != "OcTree") {
+          failInHeader(s,
+                       std::string("tree type OcTree (the only ") + (info_.binary ? ".bt" : ".ot") +
+                           " type pvgrid reads, as liboctomap's OcTree)",
+                       "'" + id + "'");
+        }
       } else if (token == "res" || token == "size") {
         std::string value;
         s >> value;
@@ -113,9 +132,10 @@ class Scanner {
         else
           number >> size;
         if (number.fail() || !number.eof() || (token == "size" && value.front() == '-')) {
-          fail(std::string(token == "res" ? "a resolution in metres" : "a node count") +
-                   " after '" + token + "'",
-               printable(value));
+          failInHeader(s,
+                       std::string(token == "res" ? "a resolution in metres" : "a node count") +
+                           " after '" + token + "'",
+                       printable(value));
         }
       } else {
         skipLine(s);
@@ -125,13 +145,6 @@ class Scanner {
       fail("a header ending in a 'data' line", "the end of the file");
     if (id.empty())
       fail("an 'id' line in the header", "none");
-    if (id == "1")
-      id = "OcTree";  // liboctomap's deprecated id
-    if (id != "OcTree") {
-      fail(std::string("tree type OcTree (the only ") + (info_.binary ? ".bt" : ".ot") +
-               " type pvgrid reads, as liboctomap's OcTree)",
-           "'" + id + "'");
-    }
     if (!(std::isfinite(res) && res >= 0.01 && res <= 1.0)) {
       std::ostringstream found;
       found << res << " m";
