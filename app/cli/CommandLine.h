@@ -72,11 +72,14 @@ ParsedArgs parseArguments(const Command& command, const std::vector<std::string>
 /// The help text of one command.
 std::string commandHelp(const Command& command);
 
-/// Parses "A,B,C" into numbers; throws InvalidArgument naming `what` unless there are `count`.
+/// The extension of `path` in lower case, with its dot (".png"; empty when there is none).
+std::string lowerExtension(const std::string& path);
+
 /// The items of a comma-separated option value; throws InvalidArgument naming `what` when an
 /// item is empty ("0.2,,0.3", a trailing comma) or there is none.
 std::vector<std::string> splitCommaList(const std::string& text, const std::string& what);
 
+/// Parses "A,B,C" into numbers; throws InvalidArgument naming `what` unless there are `count`.
 std::vector<double> parseNumberList(const std::string& text, std::size_t count,
                                     const std::string& what);
 

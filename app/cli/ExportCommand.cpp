@@ -24,13 +24,6 @@
 namespace pvgrid::cli {
 namespace {
 
-std::string lowerExtension(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
-}
-
 /// Throws unless `path`'s extension is one of `valid` (lower case, with the dot).
 void requireExtension(const std::string& option, const std::string& path,
                       const std::vector<std::string>& valid) {

@@ -29,13 +29,6 @@ struct Input {
   Pose pose;
 };
 
-std::string lowerExtension(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
-}
-
 /// A 3DTK scanNNN.3d file (with its .pose when present), or stop 0 of any other input.
 Input loadInput(const std::string& path) {
   Input input;

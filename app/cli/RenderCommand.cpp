@@ -3,8 +3,6 @@
 //               [--camera P] [--size WxH] [--resolution R] [--steps] [--side-by-side] ...
 // Renders pictures of a dataset or a map file headlessly (OSMesa, no X server needed).
 
-#include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -89,10 +87,7 @@ int runRender(const ParsedArgs& args) {
   const bool steps = args.has("steps");
   if (!steps) {
     // Only PNG is written: any other name (a map, a .jpg) would get PNG bytes under it.
-    std::string extension = std::filesystem::path(*out).extension().string();
-    std::transform(extension.begin(), extension.end(), extension.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    if (extension != ".png")
+    if (lowerExtension(*out) != ".png")
       throw InvalidArgument("--out: expected an image name ending in .png, found '" + *out + "'");
   } else if (std::filesystem::exists(*out) && !std::filesystem::is_directory(*out)) {
     throw InvalidArgument("--out with --steps: expected a folder, found the file '" + *out + "'");

@@ -57,6 +57,12 @@ void syncFile(const fs::path& path) {
 #endif
 }
 
+/// FileError for a temporary file that could not be opened, with the system's reason (errno).
+[[noreturn]] void throwCannotCreate(const std::string& path, const fs::path& temp) {
+  const int error = errno;
+  throw FileError(path, "write", "cannot create '" + temp.string() + "': " + std::strerror(error));
+}
+
 void removeQuietly(const fs::path& path) {
   std::error_code ignored;
   fs::remove(path, ignored);
@@ -80,11 +86,8 @@ void writeFileAtomically(const std::string& path, const std::function<void(std::
   const fs::path temp = temporaryPathFor(path);
   try {
     std::ofstream out(temp, binary ? std::ios::binary | std::ios::trunc : std::ios::trunc);
-    if (!out) {
-      const int error = errno;
-      throw FileError(path, "write",
-                      "cannot create '" + temp.string() + "': " + std::strerror(error));
-    }
+    if (!out)
+      throwCannotCreate(path, temp);
     write(out);
     out.flush();
     if (!out)
@@ -107,11 +110,8 @@ void writeFileAtomicallyByPath(const std::string& path,
     // Created here first, so an unwritable place is reported with its reason rather than by
     // the library writer (PCL, VTK), which prints its own messages.
     std::ofstream probe(temp, std::ios::binary | std::ios::trunc);
-    if (!probe) {
-      const int error = errno;
-      throw FileError(path, "write",
-                      "cannot create '" + temp.string() + "': " + std::strerror(error));
-    }
+    if (!probe)
+      throwCannotCreate(path, temp);
   }
   try {
     write(temp.string());

@@ -2,6 +2,7 @@
 #include <filesystem>
 #include <string>
 
+#include "FileBytes.h"
 #include "JsonSupport.h"
 #include "SensorJson.h"
 #include "TextFormat.h"
@@ -104,7 +105,7 @@ Stop readStop(const io::JsonReader& r, const json& value, std::size_t k, const f
 Dataset readDatasetManifest(const std::string& path, Progress& progress) {
   const fs::path manifest = manifestPath(path);
   const std::string manifest_name = manifest.string();
-  const json root = io::parseJson(io::readTextFile(manifest_name), manifest_name);
+  const json root = io::parseJson(io::readFileBytes(manifest_name), manifest_name);
   const io::JsonReader r(manifest_name);
   checkHeader(r, root);
 

@@ -4,11 +4,9 @@
 #include <cctype>
 #include <cmath>
 #include <cstdint>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 
-#include "FileBytes.h"
 #include "pvgrid/Error.h"
 #include "pvgrid/Units.h"
 
@@ -37,10 +35,6 @@ std::size_t tokenStart(const std::string& text, std::size_t offset) {
 }
 
 }  // namespace
-
-std::string readTextFile(const std::string& path) {
-  return readFileBytes(path);
-}
 
 nlohmann::json parseJson(const std::string& text, const std::string& path) {
   try {

@@ -14,9 +14,6 @@
 
 namespace pvgrid::io {
 
-/// Reads a whole file as text; FileError when it cannot be read.
-std::string readTextFile(const std::string& path);
-
 /// Parses JSON text; syntax errors become ParseError(path, line, column, ...).
 nlohmann::json parseJson(const std::string& text, const std::string& path);
 

@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "FileBytes.h"
 #include "JsonSupport.h"
 #include "pvgrid/Error.h"
 #include "pvgrid/Units.h"
@@ -113,7 +114,7 @@ Scene parseSceneJson(const std::string& text, const std::string& path) {
 }
 
 Scene readSceneJson(const std::string& path) {
-  return parseSceneJson(io::readTextFile(path), path);
+  return parseSceneJson(io::readFileBytes(path), path);
 }
 
 void writeSceneJson(const std::string& path, const Scene& scene) {

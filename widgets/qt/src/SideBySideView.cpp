@@ -71,10 +71,14 @@ void SideBySideView::setCameraPreset(CameraPreset preset) {
     return;
   }
   // One camera for both views: fitted to both views' data, so neither is cut off.
+  cloud_view_->fitCameraTo(preset, bothViewsBounds());
+  map_view_->render();
+}
+
+Aabb SideBySideView::bothViewsBounds() const {
   Aabb both = cloud_view_->dataBounds();
   both.extend(map_view_->dataBounds());
-  cloud_view_->fitCameraTo(preset, both);
-  map_view_->render();
+  return both;
 }
 
 SceneSpec SideBySideView::cloudScene(int step) const {
@@ -151,8 +155,7 @@ void SideBySideView::showStep(int step, bool refit) {
   map_view_->showScene(map_scene, refit);
   if (linked_ && (refit || !fitted_both_)) {
     // Each view fitted the shared camera to its own data: fit it to both.
-    Aabb both = cloud_view_->dataBounds();
-    both.extend(map_view_->dataBounds());
+    const Aabb both = bothViewsBounds();
     if (!both.isEmpty()) {
       cloud_view_->fitCameraTo(cloud_scene.camera, both);
       fitted_both_ = true;

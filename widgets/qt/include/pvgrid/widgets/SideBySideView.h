@@ -51,6 +51,8 @@ class SideBySideView : public QWidget {
 
  private:
   void showStep(int step, bool refit);
+  /// What both views' cameras fit to (their dataBounds together).
+  Aabb bothViewsBounds() const;
 
   WorkbenchSession& session_;
   SceneView* cloud_view_ = nullptr;
