@@ -46,6 +46,7 @@ add_library(pvgrid_core
   src/sweep/SensorModel.cpp
   src/sweep/Sweep.cpp
   src/sweep/SweepConversion.cpp
+  src/map/BatchTrace.cpp
   src/map/Block.cpp
   src/map/CellHistory.cpp
   src/map/Coarsen.cpp

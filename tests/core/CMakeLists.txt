@@ -27,6 +27,12 @@ if(PVGRID_WITH_OCTOMAP)
     LIBS pvgrid::core)
   target_include_directories(test_core_map SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
   target_link_libraries(test_core_map PRIVATE ${OCTOMAP_LIBRARIES})
+  # The same tests with the one-ray-at-a-time DDA that CPUs without AVX2 run (the default run
+  # takes the four-lane DDA where the CPU has AVX2).
+  add_test(NAME test_core_map_scalar_dda COMMAND test_core_map)
+  get_test_property(test_core_map ENVIRONMENT _map_env)
+  set_tests_properties(test_core_map_scalar_dda PROPERTIES
+    ENVIRONMENT "${_map_env};PVGRID_SCALAR_DDA=1" TIMEOUT ${PVGRID_TEST_TIMEOUT})
 endif()
 # The registration session (sample data and the 3DTK scans) and its benchmark (not a test).
 pvgrid_add_qtest(NAME test_core_session SOURCES registration/TestRegistrationSession.cpp registration/TestSessionRealScans.cpp registration/SessionTestMain.cpp LIBS pvgrid::core)

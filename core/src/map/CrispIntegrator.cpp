@@ -27,18 +27,12 @@ namespace {
 void castBeams(const Cloud& cloud, detail::ChunkQueue& queue, const OccupancyOptions& options,
                double inv_resolution, detail::NearFieldMarks& near, detail::SweepMarks& marks,
                std::size_t& steps, std::size_t& skipped) {
-  constexpr double kNoStop = std::numeric_limits<double>::infinity();
-  const double resolution = options.resolution;
   detail::castBeamChunks(cloud, queue, options, inv_resolution, near, marks, steps, skipped,
-                         [&](const Eigen::Vector3f& origin, const Eigen::Vector3f& point,
-                             std::vector<VoxelKey>& buffer) {
-                           const long visited =
-                               detail::traceAndMark(origin, point, resolution, inv_resolution,
-                                                    kNoStop, buffer, near, marks);
+                         [&](const Eigen::Vector3f&, const Eigen::Vector3f& point) {
                            VoxelKey key;
                            if (detail::keyOfChecked(point, inv_resolution, key))
                              marks.at(blockKeyOf(key)).hit.set(cellOffsetInBlock(key));
-                           return visited;
+                           return std::numeric_limits<double>::infinity();
                          });
 }
 

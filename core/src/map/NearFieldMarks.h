@@ -21,7 +21,11 @@ class NearFieldMarks {
   /// Cells per axis of the cube.
   static constexpr std::uint32_t kCells = kBlocks * kBlockEdge;
 
-  NearFieldMarks() : words_(std::size_t(kBlocks) * kBlocks * kBlocks * kMaskWords, 0) {}
+  /// Words of the bitmap; word kWords is a scratch word that a branch-free marking loop may OR
+  /// into for lanes that mark nothing (never read).
+  static constexpr std::uint32_t kWords = std::uint32_t(kBlocks) * kBlocks * kBlocks * kMaskWords;
+
+  NearFieldMarks() : words_(std::size_t(kWords) + 1, 0) {}
 
   /// Centres the (empty) cube on cell `center`, block-aligned.
   void center(const VoxelKey& center) {

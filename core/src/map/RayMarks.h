@@ -35,6 +35,30 @@ inline void centerOnFirstOrigin(const Cloud& cloud, double inv_resolution, NearF
   }
 }
 
+/// Marks `count` cells outside the near-field cube as crossed in the hashed blocks, looking a
+/// block up only when a cell is in another block than the one before it (cells of one ray).
+inline void markFarCells(const VoxelKey* keys, long count, SweepMarks& marks) {
+  BlockKey current{0, 0, 0};
+  std::uint64_t* words = nullptr;
+  for (long i = 0; i < count; ++i) {
+    const VoxelKey& key = keys[i];
+    const BlockKey block = blockKeyOf(key);
+    if (words == nullptr || block != current) {
+      words = marks.at(block).miss.words;
+      current = block;
+    }
+    const int offset = cellOffsetInBlock(key);
+    words[offset >> 6] |= std::uint64_t(1) << (offset & 63);
+  }
+}
+
+/// Most cells the DDA of a ray between cells a and b visits: one per unit of Manhattan
+/// distance, plus the origin's cell.
+inline std::size_t maxVisitedCells(const VoxelKey& a, const VoxelKey& b) {
+  return std::size_t(std::abs(long(b.x) - a.x)) + std::size_t(std::abs(long(b.y) - a.y)) +
+         std::size_t(std::abs(long(b.z) - a.z)) + 1;
+}
+
 /// Traces the free cells of one ray up to `stop` (as traceFreeCells; +infinity for OctoMap's
 /// behaviour): cells near the sensor are marked in the dense near-field bitmap, the others are
 /// stored in `buffer` (the DDA loop makes no calls, so its doubles stay in registers) and then
@@ -47,10 +71,7 @@ inline long traceAndMark(const Eigen::Vector3f& origin, const Eigen::Vector3f& e
   VoxelKey b;
   if (!keyOfChecked(origin, inv_resolution, a) || !keyOfChecked(end, inv_resolution, b))
     return -1;
-  // The DDA visits at most one cell per unit of Manhattan distance, plus the origin's cell.
-  const std::size_t bound = std::size_t(std::abs(long(b.x) - a.x)) +
-                            std::size_t(std::abs(long(b.y) - a.y)) +
-                            std::size_t(std::abs(long(b.z) - a.z)) + 1;
+  const std::size_t bound = maxVisitedCells(a, b);
   if (buffer.size() < bound)
     buffer.resize(2 * bound);
   VoxelKey* out = buffer.data();
@@ -60,29 +81,39 @@ inline long traceAndMark(const Eigen::Vector3f& origin, const Eigen::Vector3f& e
                                         if (!cursor.mark(key))
                                           *out++ = key;
                                       });
-  const long far = out - buffer.data();
-  BlockKey current{0, 0, 0};
-  std::uint64_t* words = nullptr;
-  for (long i = 0; i < far; ++i) {
-    const VoxelKey& key = buffer[i];
-    const BlockKey block = blockKeyOf(key);
-    if (words == nullptr || block != current) {
-      words = marks.at(block).miss.words;
-      current = block;
-    }
-    const int offset = cellOffsetInBlock(key);
-    words[offset >> 6] |= std::uint64_t(1) << (offset & 63);
-  }
+  markFarCells(buffer.data(), out - buffer.data(), marks);
   return visited;
 }
 
+/// One ray to trace: its free cells from `origin` towards `end`, entered before `stop`.
+struct TraceJob {
+  /// Start of the ray (the sensor).
+  Eigen::Vector3f origin;
+  /// End of the ray (its end cell is not visited).
+  Eigen::Vector3f end;
+  /// As traceFreeCells' stop_distance.
+  double stop;
+};
+
+/// Traces every job as traceAndMark does, with the same marks, and adds the visited cells to
+/// `steps` and the jobs with an end outside the grid to `skipped`. On CPUs with AVX2 the DDA
+/// runs four rays at a time (BatchTrace.cpp), with OctoMap's arithmetic in every lane.
+void traceAndMarkAll(const std::vector<TraceJob>& jobs, double resolution, double inv_resolution,
+                     NearFieldMarks& near, SweepMarks& marks, std::size_t& steps,
+                     std::size_t& skipped);
+
+/// Whether traceAndMarkAll runs the four-lane DDA (the CPU has AVX2 and PVGRID_SCALAR_DDA is
+/// unset or 0).
+bool batchTraceUsesLanes();
+
 /// Casts the beams of the chunks this thread takes from `queue` into `marks`, the loop both
 /// integrators share: the near-field cube is centred on the sweep's first origin; a Hit beam
-/// within options.max_range (any range when it is < 0) goes to
-/// hit(origin, point, buffer), which traces and marks it and returns traceAndMark's count; a
-/// Hit beyond max_range marks free space up to max_range and a NoReturn beam up to
-/// no_return_free_length (capped by a positive max_range), neither with a hit. Adds ray steps
-/// and skipped beams (an end outside the grid).
+/// within options.max_range (any range when it is < 0) goes to hit(origin, point), which handles
+/// its end point and returns the distance at which its free cells stop (+infinity for all of
+/// them); a Hit beyond max_range marks free space up to max_range and a NoReturn beam up to
+/// no_return_free_length (capped by a positive max_range), neither with a hit. The free cells of
+/// a chunk's beams are then traced by traceAndMarkAll. Adds ray steps and skipped beams (an end
+/// outside the grid).
 template <class Hit>
 void castBeamChunks(const Cloud& cloud, ChunkQueue& queue, const OccupancyOptions& options,
                     double inv_resolution, NearFieldMarks& near, SweepMarks& marks,
@@ -93,34 +124,26 @@ void castBeamChunks(const Cloud& cloud, ChunkQueue& queue, const OccupancyOption
   double no_return_length = options.no_return_free_length;
   if (max_range > 0.0)
     no_return_length = std::min(no_return_length, max_range);
-  std::vector<VoxelKey> buffer(4096);
+  std::vector<TraceJob> jobs;
+  jobs.reserve(kBeamChunk);
   centerOnFirstOrigin(cloud, inv_resolution, near);
   std::size_t begin = 0;
   std::size_t end = 0;
   while (queue.next(begin, end)) {
+    jobs.clear();
     for (std::size_t i = begin; i < end; ++i) {
       const Eigen::Vector3f& origin = cloud.origins[i];
       const Eigen::Vector3f& point = cloud.points[i];
-      long visited = 0;
       if (cloud.kinds[i] == BeamKind::Hit) {
-        if (max_range < 0.0 || octomapNorm(point - origin) <= max_range) {
-          visited = hit(origin, point, buffer);
-        } else {
-          const Eigen::Vector3f cut = cutRay(origin, point, max_range);
-          visited =
-              traceAndMark(origin, cut, resolution, inv_resolution, kNoStop, buffer, near, marks);
-        }
+        if (max_range < 0.0 || octomapNorm(point - origin) <= max_range)
+          jobs.push_back({origin, point, hit(origin, point)});
+        else
+          jobs.push_back({origin, cutRay(origin, point, max_range), kNoStop});
       } else if (cloud.kinds[i] == BeamKind::NoReturn && no_return_length > 0.0) {
-        const Eigen::Vector3f cut = cutRay(origin, point, no_return_length);
-        visited =
-            traceAndMark(origin, cut, resolution, inv_resolution, kNoStop, buffer, near, marks);
-      }
-      if (visited < 0) {
-        ++skipped;
-      } else {
-        steps += static_cast<std::size_t>(visited);
+        jobs.push_back({origin, cutRay(origin, point, no_return_length), kNoStop});
       }
     }
+    traceAndMarkAll(jobs, resolution, inv_resolution, near, marks, steps, skipped);
   }
   near.flushInto(marks);
 }

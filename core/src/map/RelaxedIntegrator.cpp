@@ -94,25 +94,19 @@ void castBeamsRelaxed(const Cloud& cloud, detail::ChunkQueue& queue,
                       const OccupancyOptions& options, const SensorModel& sensor,
                       double inv_resolution, detail::NearFieldMarks& near,
                       detail::SweepMarks& marks, std::size_t& steps, std::size_t& skipped) {
-  const double resolution = options.resolution;
   const double pose_var = options.sigma_pose * options.sigma_pose;
-  detail::castBeamChunks(
-      cloud, queue, options, inv_resolution, near, marks, steps, skipped,
-      [&](const Eigen::Vector3f& origin, const Eigen::Vector3f& point,
-          std::vector<VoxelKey>& buffer) {
-        // (With a max_range the norm was also taken for the range test; a beam's spreading
-        // costs far more than that second square root.)
-        const double range = detail::octomapNorm(point - origin);
-        const double range_sigma = sensor.rangeSigma(range);
-        const double sigma = std::sqrt(range_sigma * range_sigma + pose_var);
-        const double stop = static_cast<float>(range) - options.free_stop_sigmas * sigma;
-        const long visited = detail::traceAndMark(origin, point, resolution, inv_resolution, stop,
-                                                  buffer, near, marks);
-        VoxelKey key;
-        if (detail::keyOfChecked(point, inv_resolution, key) && sigma > 0.0)
-          spreadHit(point, sigma, options, inv_resolution, marks);
-        return visited;
-      });
+  detail::castBeamChunks(cloud, queue, options, inv_resolution, near, marks, steps, skipped,
+                         [&](const Eigen::Vector3f& origin, const Eigen::Vector3f& point) {
+                           // (With a max_range the norm was also taken for the range test; a beam's
+                           // spreading costs far more than that second square root.)
+                           const double range = detail::octomapNorm(point - origin);
+                           const double range_sigma = sensor.rangeSigma(range);
+                           const double sigma = std::sqrt(range_sigma * range_sigma + pose_var);
+                           VoxelKey key;
+                           if (detail::keyOfChecked(point, inv_resolution, key) && sigma > 0.0)
+                             spreadHit(point, sigma, options, inv_resolution, marks);
+                           return static_cast<float>(range) - options.free_stop_sigmas * sigma;
+                         });
 }
 
 }  // namespace

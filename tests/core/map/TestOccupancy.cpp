@@ -1,6 +1,7 @@
 #include <QtTest>
 
 #include <cmath>
+#include <random>
 
 #include <octomap/OcTree.h>
 
@@ -177,6 +178,53 @@ class TestOccupancy : public QObject {
     QCOMPARE(a.octomap_occupied, a.pvgrid_occupied);
     QCOMPARE(a.octomap_free, a.pvgrid_free);
     QCOMPARE(a.same_log_odds, a.union_cells);
+  }
+  void randomRaysMatchOctomapCellByCell() {
+    // Rays of every kind the casting loops treat apart, two sweeps from two origins: ending in
+    // their origin's cell, short, running far out of the near-field cube (256 cells around
+    // the first origin), parallel to an axis or to a plane, through negative coordinates, and
+    // a chunk's worth and more (the DDA runs several rays at a time and refills its lanes).
+    std::mt19937 rng(20261218);
+    std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+    std::uniform_real_distribution<float> range(0.0f, 1.0f);
+    const auto sweepFrom = [&](const Eigen::Vector3f& origin) {
+      Cloud c;
+      for (int i = 0; i < 6000; ++i) {
+        Eigen::Vector3f d(unit(rng), unit(rng), unit(rng));
+        if (i % 7 == 0)
+          d[i % 3] = 0.0f;  // in a plane of two axes
+        if (i % 11 == 0)
+          d = Eigen::Vector3f::Unit(i % 3) * (i % 2 ? 1.0f : -1.0f);  // along an axis
+        if (d.norm() < 1e-3f)
+          continue;
+        d.normalize();
+        const float u = range(rng);
+        const float r = i % 5 == 0 ? 0.03f * u : (i % 5 == 1 ? 25.0f * u : 6.0f * u);
+        c.add(origin + d * r, origin, BeamKind::Hit);
+      }
+      return c;
+    };
+    const Eigen::Vector3f first(-1.23f, 0.37f, 0.81f);
+    const Eigen::Vector3f second(2.41f, -3.05f, -0.66f);
+    const Cloud a = sweepFrom(first);
+    const Cloud b = sweepFrom(second);
+    for (const int threads : {1, 2}) {
+      OccupancyOptions o = at(0.05);
+      o.threads = threads;
+      VoxelGrid grid(o);
+      grid.integrate(a, 0);
+      grid.integrate(b, 1);
+      octomap::OcTree tree(0.05);
+      tree.insertPointCloud(test::octomapHits(a),
+                            octomap::point3d(first.x(), first.y(), first.z()));
+      tree.insertPointCloud(test::octomapHits(b),
+                            octomap::point3d(second.x(), second.y(), second.z()));
+      const test::OctomapAgreement agreement = test::compareWithOctomap(grid, tree);
+      QVERIFY(agreement.union_cells > 100000);
+      QCOMPARE(agreement.pvgrid_occupied, agreement.octomap_occupied);
+      QCOMPARE(agreement.pvgrid_free, agreement.octomap_free);
+      QCOMPARE(agreement.same_log_odds, agreement.union_cells);
+    }
   }
   void memoryGrowsWithObservedCells() {
     VoxelGrid grid(at(0.1));

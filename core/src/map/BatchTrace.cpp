@@ -1,0 +1,374 @@
+/// \file BatchTrace.cpp
+/// traceAndMarkAll: the DDA of many rays, four at a time in the lanes of AVX2 registers where the
+/// CPU has them. A ray's DDA is bound by its unpredictable choice of the axis to step; with one
+/// ray per lane the choice becomes a mask and the four rays advance together, branch-free. Each
+/// lane does exactly the scalar loop's arithmetic (the same double additions and comparisons,
+/// no fused multiply-add), so the cells are OctoMap's, bit for bit. A lane whose ray ends takes
+/// the next ray of the chunk. Cells in the near-field cube are marked in its bitmap in the loop;
+/// the others are kept per lane and marked in the hashed blocks when the lane's buffer fills or
+/// the chunk ends. PVGRID_SCALAR_DDA=1 in the environment selects the scalar loop (tests).
+
+#include <cstdint>
+#include <cstdlib>
+#include <vector>
+
+#include "RayMarks.h"
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#define PVGRID_BATCH_TRACE_AVX2 1
+#else
+#define PVGRID_BATCH_TRACE_AVX2 0
+#endif
+
+namespace pvgrid::detail {
+namespace {
+
+void traceOneByOne(const std::vector<TraceJob>& jobs, double resolution, double inv_resolution,
+                   NearFieldMarks& near, SweepMarks& marks, std::size_t& steps,
+                   std::size_t& skipped) {
+  std::vector<VoxelKey> buffer(4096);
+  for (const TraceJob& job : jobs) {
+    const long visited = traceAndMark(job.origin, job.end, resolution, inv_resolution, job.stop,
+                                      buffer, near, marks);
+    if (visited < 0)
+      ++skipped;
+    else
+      steps += static_cast<std::size_t>(visited);
+  }
+}
+
+#if PVGRID_BATCH_TRACE_AVX2
+
+constexpr int kLanes = 4;
+
+/// The rays in the lanes, spilled to memory when a lane changes ray. Keys are relative to the
+/// near-field cube's corner, so a key is its bitmap coordinate.
+struct Lanes {
+  alignas(32) double tx[kLanes], ty[kLanes], tz[kLanes];
+  alignas(32) double dx[kLanes], dy[kLanes], dz[kLanes];
+  alignas(32) double length[kLanes], stop[kLanes];
+  alignas(32) std::int64_t kx[kLanes], ky[kLanes], kz[kLanes];
+  alignas(32) std::int64_t sx[kLanes], sy[kLanes], sz[kLanes];
+  alignas(32) std::int64_t ex[kLanes], ey[kLanes], ez[kLanes];
+  alignas(32) std::int64_t remaining[kLanes], active[kLanes];
+};
+
+/// A started ray waiting for a lane (DdaStart, keys relative to the cube).
+struct LaneRay {
+  double tx, ty, tz, dx, dy, dz, length, stop;
+  std::int64_t kx, ky, kz, sx, sy, sz, ex, ey, ez, remaining;
+  /// Most cells the ray visits (maxVisitedCells).
+  std::size_t bound;
+};
+
+/// The buffers of LaneFeeder, kept per thread from chunk to chunk (a chunk takes a few hundred
+/// microseconds; allocating them anew took several percent of that).
+struct LaneBuffers {
+  std::vector<LaneRay> rays;
+  std::vector<VoxelKey> far[kLanes];
+};
+
+/// What the lanes share: the started rays, the cube, the far cells of each lane and the counts.
+class LaneFeeder {
+ public:
+  LaneFeeder(LaneBuffers& buffers, double resolution, double inv_resolution, NearFieldMarks& near,
+             SweepMarks& marks, std::size_t& steps, std::size_t& skipped)
+      : rays_(buffers.rays),
+        far_(buffers.far),
+        resolution_(resolution),
+        inv_resolution_(inv_resolution),
+        cursor_(near.cursor()),
+        marks_(marks),
+        steps_(steps),
+        skipped_(skipped) {
+    for (int l = 0; l < kLanes; ++l) {
+      if (far_[l].size() < 4096)
+        far_[l].resize(4096);
+      out_[l] = far_[l].data();
+    }
+  }
+
+  /// Starts every job's DDA (one loop, so the divisions of consecutive rays overlap) and visits
+  /// each started ray's first cell; the rays then wait for a lane.
+  void start(const std::vector<TraceJob>& jobs) {
+    rays_.clear();
+    const VoxelKey& base = cursor_.base_cell;
+    for (const TraceJob& job : jobs) {
+      DdaStart s;
+      const int started = startDda(job.origin, job.end, resolution_, inv_resolution_, job.stop, s);
+      if (started < 0) {
+        ++skipped_;
+        continue;
+      }
+      if (started == 0)
+        continue;
+      ++steps_;
+      if (!cursor_.mark(s.key))
+        markFarCells(&s.key, 1, marks_);
+      rays_.push_back({s.t_max[0], s.t_max[1], s.t_max[2], s.t_delta[0], s.t_delta[1], s.t_delta[2],
+                       s.length, job.stop, std::int64_t(s.key.x) - base.x,
+                       std::int64_t(s.key.y) - base.y, std::int64_t(s.key.z) - base.z, s.step[0],
+                       s.step[1], s.step[2], std::int64_t(s.key_end.x) - base.x,
+                       std::int64_t(s.key_end.y) - base.y, std::int64_t(s.key_end.z) - base.z,
+                       s.remaining, maxVisitedCells(s.key, s.key_end)});
+    }
+    // Lane l takes its rays from part l of the chunk: neighbouring beams cross the same cells,
+    // and four lanes marking one bitmap word in the same iteration wait for each other's
+    // stores.
+    const std::size_t n = rays_.size();
+    for (int l = 0; l < kLanes; ++l) {
+      next_[l] = n * std::size_t(l) / kLanes;
+      last_[l] = n * std::size_t(l + 1) / kLanes;
+    }
+  }
+
+  /// The cube's bitmap (with its scratch word at NearFieldMarks::kWords).
+  std::uint64_t* words() const { return cursor_.words; }
+
+  /// Keeps a cell of lane l's ray that lies outside the cube (key relative to the cube).
+  void keepFar(int l, std::int64_t x, std::int64_t y, std::int64_t z) {
+    const VoxelKey& base = cursor_.base_cell;
+    *out_[l]++ =
+        VoxelKey{static_cast<std::int32_t>(x + base.x), static_cast<std::int32_t>(y + base.y),
+                 static_cast<std::int32_t>(z + base.z)};
+  }
+
+  /// Puts the next waiting ray of lane l's part in lane l (of the part with most rays left once
+  /// its own is done), or makes the lane inactive when none is left.
+  void refill(Lanes& lanes, int l) {
+    int part = l;
+    if (next_[part] == last_[part]) {
+      for (int p = 0; p < kLanes; ++p) {
+        if (last_[p] - next_[p] > last_[part] - next_[part])
+          part = p;
+      }
+      if (next_[part] == last_[part]) {
+        lanes.active[l] = 0;
+        return;
+      }
+    }
+    const LaneRay& r = rays_[next_[part]++];
+    // Far cells of several rays share the lane's buffer (each ray's cells stay consecutive).
+    if (std::size_t(far_[l].data() + far_[l].size() - out_[l]) < r.bound) {
+      flushFar(l);
+      if (far_[l].size() < r.bound) {
+        far_[l].resize(2 * r.bound);
+        out_[l] = far_[l].data();
+      }
+    }
+    lanes.tx[l] = r.tx;
+    lanes.ty[l] = r.ty;
+    lanes.tz[l] = r.tz;
+    lanes.dx[l] = r.dx;
+    lanes.dy[l] = r.dy;
+    lanes.dz[l] = r.dz;
+    lanes.length[l] = r.length;
+    lanes.stop[l] = r.stop;
+    lanes.kx[l] = r.kx;
+    lanes.ky[l] = r.ky;
+    lanes.kz[l] = r.kz;
+    lanes.sx[l] = r.sx;
+    lanes.sy[l] = r.sy;
+    lanes.sz[l] = r.sz;
+    lanes.ex[l] = r.ex;
+    lanes.ey[l] = r.ey;
+    lanes.ez[l] = r.ez;
+    lanes.remaining[l] = r.remaining;
+    lanes.active[l] = -1;
+  }
+
+  /// Marks the far cells kept by lane l.
+  void flushFar(int l) {
+    markFarCells(far_[l].data(), out_[l] - far_[l].data(), marks_);
+    out_[l] = far_[l].data();
+  }
+
+  /// Adds cells visited in the lanes.
+  void addSteps(std::size_t visited) { steps_ += visited; }
+
+ private:
+  std::vector<LaneRay>& rays_;
+  std::vector<VoxelKey>* far_;
+  double resolution_;
+  double inv_resolution_;
+  NearFieldMarks::Cursor cursor_;
+  SweepMarks& marks_;
+  std::size_t& steps_;
+  std::size_t& skipped_;
+  /// Lane l's part of rays_: [next_[l], last_[l]).
+  std::size_t next_[kLanes] = {};
+  std::size_t last_[kLanes] = {};
+  VoxelKey* out_[kLanes];
+};
+
+// The loop is written with intrinsics in one function: GCC does not carry a function's target
+// attribute into lambdas or helpers, and compiling the whole file with -mavx2 would let AVX2
+// copies of inline library functions replace the portable ones at link time. (An AVX-512VL
+// version, with mask registers and 32 vector registers, measured no faster on this machine.)
+
+/// The lanes' loop: masks are vectors of all-ones or all-zeros lanes.
+__attribute__((target("avx2"))) void traceInLanesAvx2(LaneFeeder& feeder) {
+  alignas(32) Lanes lanes = {};
+  for (int l = 0; l < kLanes; ++l)
+    feeder.refill(lanes, l);
+  // Cells visited, summed per lane over all its rays.
+  __m256i visited = _mm256_setzero_si256();
+
+  std::uint64_t* const words = feeder.words();
+  const __m256i ones = _mm256_set1_epi64x(-1);
+  const __m256i one = _mm256_set1_epi64x(1);
+  const __m256i zero = _mm256_setzero_si256();
+  const __m256i outside = _mm256_set1_epi64x(~std::int64_t(NearFieldMarks::kCells - 1));
+  const __m256i low3 = _mm256_set1_epi64x(7);
+  const __m256i high = _mm256_set1_epi64x(~std::int64_t(7));
+  const __m256i scratch = _mm256_set1_epi64x(NearFieldMarks::kWords);
+  alignas(32) std::int64_t word_index[kLanes];
+  alignas(32) std::int64_t bits[kLanes];
+
+  for (;;) {
+    // (Re)load the lanes; they stay in registers until a ray ends.
+    __m256d tx = _mm256_load_pd(lanes.tx);
+    __m256d ty = _mm256_load_pd(lanes.ty);
+    __m256d tz = _mm256_load_pd(lanes.tz);
+    const __m256d dx = _mm256_load_pd(lanes.dx);
+    const __m256d dy = _mm256_load_pd(lanes.dy);
+    const __m256d dz = _mm256_load_pd(lanes.dz);
+    const __m256d length = _mm256_load_pd(lanes.length);
+    const __m256d stop = _mm256_load_pd(lanes.stop);
+    __m256i kx = _mm256_load_si256(reinterpret_cast<const __m256i*>(lanes.kx));
+    __m256i ky = _mm256_load_si256(reinterpret_cast<const __m256i*>(lanes.ky));
+    __m256i kz = _mm256_load_si256(reinterpret_cast<const __m256i*>(lanes.kz));
+    const __m256i sx = _mm256_load_si256(reinterpret_cast<const __m256i*>(lanes.sx));
+    const __m256i sy = _mm256_load_si256(reinterpret_cast<const __m256i*>(lanes.sy));
+    const __m256i sz = _mm256_load_si256(reinterpret_cast<const __m256i*>(lanes.sz));
+    const __m256i ex = _mm256_load_si256(reinterpret_cast<const __m256i*>(lanes.ex));
+    const __m256i ey = _mm256_load_si256(reinterpret_cast<const __m256i*>(lanes.ey));
+    const __m256i ez = _mm256_load_si256(reinterpret_cast<const __m256i*>(lanes.ez));
+    __m256i remaining = _mm256_load_si256(reinterpret_cast<const __m256i*>(lanes.remaining));
+    const __m256i active = _mm256_load_si256(reinterpret_cast<const __m256i*>(lanes.active));
+    if (_mm256_movemask_pd(_mm256_castsi256_pd(active)) == 0)
+      break;
+    int ended = 0;
+    while (ended == 0) {
+      // OctoMap's axis choice: x if strictly before y and z, else y if strictly before z, else z.
+      const __m256d x_before_y = _mm256_cmp_pd(tx, ty, _CMP_LT_OQ);
+      const __m256d x_before_z = _mm256_cmp_pd(tx, tz, _CMP_LT_OQ);
+      const __m256d y_before_z = _mm256_cmp_pd(ty, tz, _CMP_LT_OQ);
+      const __m256d mx = _mm256_and_pd(x_before_y, x_before_z);
+      const __m256d my = _mm256_andnot_pd(x_before_y, y_before_z);
+      const __m256d mz = _mm256_andnot_pd(_mm256_or_pd(mx, my), _mm256_castsi256_pd(ones));
+      const __m256d t_entry = _mm256_blendv_pd(_mm256_blendv_pd(tz, ty, my), tx, mx);
+      tx = _mm256_add_pd(tx, _mm256_and_pd(dx, mx));
+      ty = _mm256_add_pd(ty, _mm256_and_pd(dy, my));
+      tz = _mm256_add_pd(tz, _mm256_and_pd(dz, mz));
+      kx = _mm256_add_epi64(kx, _mm256_and_si256(sx, _mm256_castpd_si256(mx)));
+      ky = _mm256_add_epi64(ky, _mm256_and_si256(sy, _mm256_castpd_si256(my)));
+      kz = _mm256_add_epi64(kz, _mm256_and_si256(sz, _mm256_castpd_si256(mz)));
+      remaining = _mm256_sub_epi64(remaining, one);
+
+      // The scalar loop's stopping rules: the end cell, beyond the length, the stop distance;
+      // a stopped lane visits nothing more.
+      __m256i done = _mm256_castpd_si256(
+          _mm256_or_pd(_mm256_cmp_pd(_mm256_min_pd(_mm256_min_pd(tx, ty), tz), length, _CMP_GT_OQ),
+                       _mm256_cmp_pd(t_entry, stop, _CMP_GE_OQ)));
+      const __m256i at_zero = _mm256_cmpeq_epi64(remaining, zero);
+      if (_mm256_movemask_pd(_mm256_castsi256_pd(at_zero)) != 0) {
+        const __m256i at_end = _mm256_and_si256(
+            _mm256_and_si256(at_zero, _mm256_cmpeq_epi64(kx, ex)),
+            _mm256_and_si256(_mm256_cmpeq_epi64(ky, ey), _mm256_cmpeq_epi64(kz, ez)));
+        done = _mm256_or_si256(done, at_end);
+      }
+      const __m256i visit = _mm256_andnot_si256(done, active);
+      visited = _mm256_sub_epi64(visited, visit);
+
+      // Near-field marks: bit (x & 7) | (y & 7) << 3 of word (line << 3) | (z & 7), line being
+      // the block's number in the block-major bitmap (NearFieldMarks::mark). Lanes that mark
+      // nothing OR into the scratch word.
+      const __m256i any = _mm256_or_si256(_mm256_or_si256(kx, ky), kz);
+      const __m256i inside = _mm256_cmpeq_epi64(_mm256_and_si256(any, outside), zero);
+      const __m256i mark = _mm256_and_si256(visit, inside);
+      const __m256i word =
+          _mm256_or_si256(_mm256_or_si256(_mm256_slli_epi64(_mm256_and_si256(kz, high), 10),
+                                          _mm256_slli_epi64(_mm256_and_si256(ky, high), 5)),
+                          _mm256_or_si256(_mm256_and_si256(kx, high), _mm256_and_si256(kz, low3)));
+      const __m256i bit = _mm256_or_si256(_mm256_and_si256(kx, low3),
+                                          _mm256_slli_epi64(_mm256_and_si256(ky, low3), 3));
+      _mm256_store_si256(reinterpret_cast<__m256i*>(word_index),
+                         _mm256_blendv_epi8(scratch, word, mark));
+      _mm256_store_si256(reinterpret_cast<__m256i*>(bits), _mm256_sllv_epi64(one, bit));
+      words[word_index[0]] |= static_cast<std::uint64_t>(bits[0]);
+      words[word_index[1]] |= static_cast<std::uint64_t>(bits[1]);
+      words[word_index[2]] |= static_cast<std::uint64_t>(bits[2]);
+      words[word_index[3]] |= static_cast<std::uint64_t>(bits[3]);
+
+      const int far = _mm256_movemask_pd(_mm256_castsi256_pd(_mm256_andnot_si256(inside, visit)));
+      if (far != 0) {
+        alignas(32) std::int64_t x[kLanes], y[kLanes], z[kLanes];
+        _mm256_store_si256(reinterpret_cast<__m256i*>(x), kx);
+        _mm256_store_si256(reinterpret_cast<__m256i*>(y), ky);
+        _mm256_store_si256(reinterpret_cast<__m256i*>(z), kz);
+        for (int l = 0; l < kLanes; ++l) {
+          if (far & (1 << l))
+            feeder.keepFar(l, x[l], y[l], z[l]);
+        }
+      }
+      ended = _mm256_movemask_pd(_mm256_castsi256_pd(_mm256_and_si256(done, active)));
+    }
+    // Only the state that changes while a ray is stepped is stored back.
+    _mm256_store_pd(lanes.tx, tx);
+    _mm256_store_pd(lanes.ty, ty);
+    _mm256_store_pd(lanes.tz, tz);
+    _mm256_store_si256(reinterpret_cast<__m256i*>(lanes.kx), kx);
+    _mm256_store_si256(reinterpret_cast<__m256i*>(lanes.ky), ky);
+    _mm256_store_si256(reinterpret_cast<__m256i*>(lanes.kz), kz);
+    _mm256_store_si256(reinterpret_cast<__m256i*>(lanes.remaining), remaining);
+    for (; ended != 0; ended &= ended - 1)
+      feeder.refill(lanes, __builtin_ctz(static_cast<unsigned>(ended)));
+  }
+  alignas(32) std::int64_t counts[kLanes];
+  _mm256_store_si256(reinterpret_cast<__m256i*>(counts), visited);
+  feeder.addSteps(std::size_t(counts[0] + counts[1] + counts[2] + counts[3]));
+  for (int l = 0; l < kLanes; ++l)
+    feeder.flushFar(l);
+}
+
+bool cpuHasAvx2() {
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx2");
+}
+
+#endif  // PVGRID_BATCH_TRACE_AVX2
+
+bool lanesEnabled() {
+#if PVGRID_BATCH_TRACE_AVX2
+  const char* scalar = std::getenv("PVGRID_SCALAR_DDA");
+  return cpuHasAvx2() && !(scalar != nullptr && *scalar != '\0' && *scalar != '0');
+#else
+  return false;
+#endif
+}
+
+}  // namespace
+
+bool batchTraceUsesLanes() {
+  static const bool enabled = lanesEnabled();
+  return enabled;
+}
+
+void traceAndMarkAll(const std::vector<TraceJob>& jobs, double resolution, double inv_resolution,
+                     NearFieldMarks& near, SweepMarks& marks, std::size_t& steps,
+                     std::size_t& skipped) {
+#if PVGRID_BATCH_TRACE_AVX2
+  if (batchTraceUsesLanes()) {
+    thread_local LaneBuffers buffers;
+    LaneFeeder feeder(buffers, resolution, inv_resolution, near, marks, steps, skipped);
+    feeder.start(jobs);
+    traceInLanesAvx2(feeder);
+    return;
+  }
+#endif
+  traceOneByOne(jobs, resolution, inv_resolution, near, marks, steps, skipped);
+}
+
+}  // namespace pvgrid::detail
