@@ -1,8 +1,9 @@
 // pvgrid_render_bench [--cells N] [--frames F] [--size WxH] [--scene terrain|walls]
-//                     [--p patches|random]: the fast voxel view (exposed faces
-// merged per block, one vtkPolyData) against vtkGlyph3DMapper cubes, one per cell, in the same
-// run on the same synthetic map (a noisy terrain or a maze of walls at 5 cm), rendered headless
-// through OSMesa. Prints one JSON line. A benchmark, never a test.
+//                     [--p patches|random] [--map FILE]: the fast voxel view (exposed faces
+// merged per block, one vtkPolyData) against vtkGlyph3DMapper cubes, one per occupied cell, in
+// the same run on the same map (a synthetic one, a noisy terrain or a maze of walls at 5 cm, or
+// the map FILE: .pvg, .bt or .ot), rendered headless through OSMesa. Prints one JSON line. A
+// benchmark, never a test.
 
 #include <algorithm>
 #include <chrono>
@@ -27,6 +28,8 @@
 #include <vtkUnsignedCharArray.h>
 
 #include "SyntheticMaps.h"
+#include "pvgrid/map/MapFiles.h"
+#include "pvgrid/map/OccupancyOptions.h"
 #include "pvgrid/map/VoxelGrid.h"
 #include "pvgrid/offscreen/OffscreenRenderWindow.h"
 #include "pvgrid/scene/vtk/Camera.h"
@@ -78,6 +81,7 @@ int main(int argc, char** argv) {
   int height = 720;
   bool random_p = false;
   bool walls = false;
+  std::string map_path;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--cells"))
       cells = static_cast<std::size_t>(std::atoll(argv[i + 1]));
@@ -85,6 +89,8 @@ int main(int argc, char** argv) {
       frames = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--scene"))
       walls = !std::strcmp(argv[i + 1], "walls");
+    else if (!std::strcmp(argv[i], "--map"))
+      map_path = argv[i + 1];
     else if (!std::strcmp(argv[i], "--p"))
       random_p = !std::strcmp(argv[i + 1], "random");
     else if (!std::strcmp(argv[i], "--size"))
@@ -92,7 +98,9 @@ int main(int argc, char** argv) {
   }
 
   const VoxelGrid grid =
-      syntheticMap(walls ? SyntheticScene::Walls : SyntheticScene::Terrain, cells, random_p);
+      map_path.empty()
+          ? syntheticMap(walls ? SyntheticScene::Walls : SyntheticScene::Terrain, cells, random_p)
+          : readMapFile(map_path);
 
   // Geometry build of the fast view: median of 3.
   std::vector<double> builds;
@@ -127,7 +135,10 @@ int main(int argc, char** argv) {
 
   // The same cells as vtkGlyph3DMapper cubes.
   vtkNew<vtkPoints> centres;
-  grid.forEachCell([&](const VoxelKey& key, float) {
+  const ProbabilityRange occupied;  // the fast view's selection
+  grid.forEachCell([&](const VoxelKey& key, float log_odds) {
+    if (!occupied.contains(probabilityOf(log_odds, grid.options().tau)))
+      return;
     const Eigen::Vector3d c = grid.centerOf(key);
     centres->InsertNextPoint(c.x(), c.y(), c.z());
   });
@@ -158,9 +169,9 @@ int main(int argc, char** argv) {
       "\"height\": %d, \"renderer\": \"%s\", \"fast_build_ms\": %.1f, \"fast_actor_ms\": %.1f, "
       "\"fast_first_frame_ms\": %.1f, \"fast_frame_ms\": %.1f, \"glyph_first_frame_ms\": %.1f, "
       "\"glyph_frame_ms\": %.1f, \"speedup\": %.1f}\n",
-      walls ? "walls" : "terrain", stats.cells, random_p ? "random" : "patches", stats.faces,
-      stats.quads, stats.points, stats.blocks, width, height, offscreenRendererName().c_str(),
-      median(builds), actor_ms, fast_first, fast_frame, glyph_first, glyph_frame,
-      fast_frame > 0 ? glyph_frame / fast_frame : 0.0);
+      map_path.empty() ? (walls ? "walls" : "terrain") : map_path.c_str(), stats.cells,
+      random_p ? "random" : "patches", stats.faces, stats.quads, stats.points, stats.blocks, width,
+      height, offscreenRendererName().c_str(), median(builds), actor_ms, fast_first, fast_frame,
+      glyph_first, glyph_frame, fast_frame > 0 ? glyph_frame / fast_frame : 0.0);
   return 0;
 }

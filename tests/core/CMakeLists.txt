@@ -31,8 +31,10 @@ if(PVGRID_WITH_OCTOMAP)
   # takes the four-lane DDA where the CPU has AVX2).
   add_test(NAME test_core_map_scalar_dda COMMAND test_core_map)
   get_test_property(test_core_map ENVIRONMENT _map_env)
+  get_test_property(test_core_map LABELS _map_labels)
   set_tests_properties(test_core_map_scalar_dda PROPERTIES
-    ENVIRONMENT "${_map_env};PVGRID_SCALAR_DDA=1" TIMEOUT ${PVGRID_TEST_TIMEOUT})
+    ENVIRONMENT "${_map_env};PVGRID_SCALAR_DDA=1" LABELS "${_map_labels}"
+    TIMEOUT ${PVGRID_TEST_TIMEOUT})
 endif()
 # The registration session (sample data and the 3DTK scans) and its benchmark (not a test).
 pvgrid_add_qtest(NAME test_core_session SOURCES registration/TestRegistrationSession.cpp registration/TestSessionRealScans.cpp registration/SessionTestMain.cpp LIBS pvgrid::core)

@@ -2,11 +2,14 @@
 /// traceAndMarkAll: the DDA of many rays, four at a time in the lanes of AVX2 registers where the
 /// CPU has them. A ray's DDA is bound by its unpredictable choice of the axis to step; with one
 /// ray per lane the choice becomes a mask and the four rays advance together, branch-free. Each
-/// lane does exactly the scalar loop's arithmetic (the same double additions and comparisons,
-/// no fused multiply-add), so the cells are OctoMap's, bit for bit. A lane whose ray ends takes
-/// the next ray of the chunk. Cells in the near-field cube are marked in its bitmap in the loop;
-/// the others are kept per lane and marked in the hashed blocks when the lane's buffer fills or
-/// the chunk ends. PVGRID_SCALAR_DDA=1 in the environment selects the scalar loop (tests).
+/// lane does the scalar loop's arithmetic (the same double additions and comparisons, no fused
+/// multiply-add), so the cells are OctoMap's, bit for bit. The lanes differ from the scalar loop
+/// only where that cannot change a result: the axes not stepped add +0.0, _mm256_min_pd differs
+/// from std::min only for NaN (t is never NaN), and crisp rays compare t_entry with +infinity. A
+/// lane whose ray ends takes the next ray of the chunk. Cells in the near-field cube are marked in
+/// its bitmap in the loop; the others are kept per lane and marked in the hashed blocks when the
+/// lane's buffer cannot hold the next ray's cells or the chunk ends. PVGRID_SCALAR_DDA=1 in the
+/// environment selects the scalar loop (tests).
 
 #include <cstdint>
 #include <cstdlib>
@@ -27,7 +30,8 @@ namespace {
 void traceOneByOne(const std::vector<TraceJob>& jobs, double resolution, double inv_resolution,
                    NearFieldMarks& near, SweepMarks& marks, std::size_t& steps,
                    std::size_t& skipped) {
-  std::vector<VoxelKey> buffer(4096);
+  // Kept per thread from chunk to chunk (traceAndMark grows it as a ray needs).
+  thread_local std::vector<VoxelKey> buffer(4096);
   for (const TraceJob& job : jobs) {
     const long visited = traceAndMark(job.origin, job.end, resolution, inv_resolution, job.stop,
                                       buffer, near, marks);

@@ -52,11 +52,14 @@ inline void markFarCells(const VoxelKey* keys, long count, SweepMarks& marks) {
   }
 }
 
-/// Most cells the DDA of a ray between cells a and b visits: one per unit of Manhattan
-/// distance, plus the origin's cell.
+/// A bound on the cells the DDA of a ray between cells a and b visits: one per unit of
+/// Manhattan distance plus the origin's cell, plus slack: when rounding makes the walk pass
+/// beside the end cell it visits one more cell before the length rule stops it (about 1 ray in
+/// 5,000 whose end lies within a few float steps of a cell corner; never two more).
 inline std::size_t maxVisitedCells(const VoxelKey& a, const VoxelKey& b) {
+  constexpr std::size_t kSlack = 3;
   return std::size_t(std::abs(long(b.x) - a.x)) + std::size_t(std::abs(long(b.y) - a.y)) +
-         std::size_t(std::abs(long(b.z) - a.z)) + 1;
+         std::size_t(std::abs(long(b.z) - a.z)) + 1 + kSlack;
 }
 
 /// Traces the free cells of one ray up to `stop` (as traceFreeCells; +infinity for OctoMap's

@@ -8,6 +8,7 @@
 #include "MapTestMain.h"
 #include "MapTestSupport.h"
 #include "pvgrid/Error.h"
+#include "pvgrid/map/RayCast.h"
 #include "pvgrid/map/VoxelGrid.h"
 #include "pvgrid/sweep/Cloud.h"
 
@@ -208,22 +209,94 @@ class TestOccupancy : public QObject {
     const Eigen::Vector3f second(2.41f, -3.05f, -0.66f);
     const Cloud a = sweepFrom(first);
     const Cloud b = sweepFrom(second);
-    for (const int threads : {1, 2}) {
+    // Full range, and cut at 8 m (the rays up to 25 m long are then traced to their cut end).
+    for (const double max_range : {-1.0, 8.0}) {
+      for (const int threads : {1, 2}) {
+        OccupancyOptions o = at(0.05);
+        o.threads = threads;
+        o.max_range = max_range;
+        VoxelGrid grid(o);
+        grid.integrate(a, 0);
+        grid.integrate(b, 1);
+        octomap::OcTree tree(0.05);
+        tree.insertPointCloud(test::octomapHits(a),
+                              octomap::point3d(first.x(), first.y(), first.z()), max_range);
+        tree.insertPointCloud(test::octomapHits(b),
+                              octomap::point3d(second.x(), second.y(), second.z()), max_range);
+        const test::OctomapAgreement agreement = test::compareWithOctomap(grid, tree);
+        QVERIFY(agreement.union_cells > 100000);
+        QCOMPARE(agreement.pvgrid_occupied, agreement.octomap_occupied);
+        QCOMPARE(agreement.pvgrid_free, agreement.octomap_free);
+        QCOMPARE(agreement.same_log_odds, agreement.union_cells);
+      }
+    }
+  }
+  void rayStepsAndSkippedBeamsMatchEachBeamsRayKeys() {
+    // Every kind of beam the casting treats apart: hits within and beyond max_range (cut there,
+    // no hit), no-return beams (free up to no_return_free_length), and hits whose end lies
+    // outside the grid's index range (skipped at full range, cut with a max_range). ray_steps
+    // must be the sum of the beams' ray keys (computeRayKeys, the one-ray loop), whichever loop
+    // the integrator runs.
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+    std::uniform_real_distribution<float> range(0.0f, 20.0f);
+    const Eigen::Vector3f origin(0.37f, -1.21f, 0.52f);
+    Cloud c;
+    std::size_t outside = 0;
+    for (int i = 0; i < 5000; ++i) {
+      Eigen::Vector3f d(unit(rng), unit(rng), unit(rng));
+      if (d.norm() < 1e-3f)
+        continue;
+      d.normalize();
+      if (i % 97 == 0) {
+        c.add(origin + d * 1e9f, origin, BeamKind::Hit);  // beyond 2^30 cells of 5 cm
+        ++outside;
+      } else {
+        c.add(origin + d * range(rng), origin, i % 4 == 0 ? BeamKind::NoReturn : BeamKind::Hit);
+      }
+    }
+    // OctoMap's cut of a ray at `length` (float direction, normalised by its double norm).
+    const auto cut = [](const Eigen::Vector3f& from, const Eigen::Vector3f& to, double length) {
+      Eigen::Vector3f dir = to - from;
+      const float sq = dir.x() * dir.x() + dir.y() * dir.y() + dir.z() * dir.z();
+      const float n = static_cast<float>(std::sqrt(static_cast<double>(sq)));
+      dir.x() /= n;
+      dir.y() /= n;
+      dir.z() /= n;
+      const float l = static_cast<float>(length);
+      return Eigen::Vector3f(from.x() + dir.x() * l, from.y() + dir.y() * l,
+                             from.z() + dir.z() * l);
+    };
+    for (const double max_range : {8.0, -1.0}) {
       OccupancyOptions o = at(0.05);
-      o.threads = threads;
-      VoxelGrid grid(o);
-      grid.integrate(a, 0);
-      grid.integrate(b, 1);
-      octomap::OcTree tree(0.05);
-      tree.insertPointCloud(test::octomapHits(a),
-                            octomap::point3d(first.x(), first.y(), first.z()));
-      tree.insertPointCloud(test::octomapHits(b),
-                            octomap::point3d(second.x(), second.y(), second.z()));
-      const test::OctomapAgreement agreement = test::compareWithOctomap(grid, tree);
-      QVERIFY(agreement.union_cells > 100000);
-      QCOMPARE(agreement.pvgrid_occupied, agreement.octomap_occupied);
-      QCOMPARE(agreement.pvgrid_free, agreement.octomap_free);
-      QCOMPARE(agreement.same_log_odds, agreement.union_cells);
+      o.max_range = max_range;
+      o.no_return_free_length = 5.0;
+      std::size_t expected_steps = 0;
+      std::size_t expected_skipped = 0;
+      std::vector<VoxelKey> keys;
+      for (std::size_t i = 0; i < c.size(); ++i) {
+        const Eigen::Vector3f& p = c.points[i];
+        const Eigen::Vector3f diff = p - origin;
+        const float sq = diff.x() * diff.x() + diff.y() * diff.y() + diff.z() * diff.z();
+        const double r = std::sqrt(static_cast<double>(sq));
+        Eigen::Vector3f end = p;
+        if (c.kinds[i] == BeamKind::NoReturn)
+          end = cut(origin, p, o.no_return_free_length);
+        else if (max_range > 0.0 && r > max_range)
+          end = cut(origin, p, max_range);
+        if (computeRayKeys(origin, end, o.resolution, keys))
+          expected_steps += keys.size();
+        else
+          ++expected_skipped;
+      }
+      QCOMPARE(expected_skipped, max_range > 0.0 ? std::size_t(0) : outside);
+      for (const int threads : {1, 2}) {
+        o.threads = threads;
+        VoxelGrid grid(o);
+        const IntegrationStats stats = grid.integrate(c, 0);
+        QCOMPARE(stats.skipped_beams, expected_skipped);
+        QCOMPARE(stats.ray_steps, expected_steps);
+      }
     }
   }
   void memoryGrowsWithObservedCells() {

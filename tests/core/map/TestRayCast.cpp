@@ -77,6 +77,25 @@ class TestRayCast : public QObject {
     QVERIFY(computeRayKeys({0.01f, 0.01f, 0.01f}, {0.09f, 0.02f, 0.03f}, 0.1, keys));
     QVERIFY(keys.empty());
   }
+  void roundingCanPassBesideTheEndCellForOneMoreCell() {
+    // The DDA's accumulated tMax can let the walk pass beside the end cell: it then visits one
+    // cell more than the Manhattan distance plus the origin's cell before the length rule stops
+    // it (the casting loops' buffers carry slack for it). OctoMap's computeRayKeys does the same.
+    const Eigen::Vector3f origin(-4.62182474f, 4.85338306f, -3.00173473f);
+    const Eigen::Vector3f end(-13.0f, 1.10000002f, -6.20000029f);
+    std::vector<VoxelKey> keys;
+    QVERIFY(computeRayKeys(origin, end, 0.05, keys));
+    const VoxelKey a = cellKeyOfPoint(origin, 0.05);
+    const VoxelKey b = cellKeyOfPoint(end, 0.05);
+    const std::size_t manhattan =
+        std::size_t(std::abs(b.x - a.x) + std::abs(b.y - a.y) + std::abs(b.z - a.z));
+    QCOMPARE(keys.size(), manhattan + 2);
+    octomap::OcTree tree(0.05);
+    octomap::KeyRay ray;
+    QVERIFY(tree.computeRayKeys(octomap::point3d(origin.x(), origin.y(), origin.z()),
+                                octomap::point3d(end.x(), end.y(), end.z()), ray));
+    QCOMPARE(ray.size(), keys.size());
+  }
   void negativeCoordinatesUseFloor() {
     QVERIFY(cellKeyOfPoint({-0.01f, -0.15f, 0.0f}, 0.1) == (VoxelKey{-1, -2, 0}));
     QVERIFY(cellKeyOfPoint({-0.11f, 0.099f, 0.15f}, 0.1) == (VoxelKey{-2, 0, 1}));
