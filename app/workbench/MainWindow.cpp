@@ -93,6 +93,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   // A reading belongs to the scene under the mouse: a new step (from the keyboard) clears it.
   connect(session_, &WorkbenchSession::stepChanged, cursor, &QLabel::clear);
   connect(session_, &WorkbenchSession::stepChanged, this, &MainWindow::refreshStatus);
+  // Threshold and height changes redraw the map without a step change.
+  connect(views_, &SideBySideView::shown, this, &MainWindow::refreshStatus);
   connect(session_, &WorkbenchSession::stepCompleted, this, [this] {
     if (ceiling_hidden_)
       setCeilingHidden(true);

@@ -51,6 +51,8 @@ add_library(pvgrid_widgets STATIC
   src/SlicePlaneWidget.cpp
   src/SliceView2D.cpp
   src/ThresholdPanel.cpp
+  src/ValueBoxes.cpp
+  src/ValueBoxes.h
   src/WorkbenchSession.cpp
 )
 add_library(pvgrid::widgets ALIAS pvgrid_widgets)

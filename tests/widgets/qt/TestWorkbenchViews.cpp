@@ -1,5 +1,8 @@
 #include <QApplication>
+#include <QDoubleSpinBox>
 #include <QElapsedTimer>
+#include <QSignalSpy>
+#include <QWheelEvent>
 #include <QtTest>
 
 #include "GuiTestMain.h"
@@ -127,6 +130,42 @@ class TestWorkbenchViews : public QObject {
     QVERIFY(views_->shownCellCount() > map.counts().occupied);
     threshold_->setRange(0.5, 1.0);
     QCOMPARE(views_->shownCellCount(), map.counts().occupied);
+  }
+
+  void typedThresholdValuesAreTakenWhole() {
+    // Typing "0.1" used to apply "0", then rewrite the box's text, at every keystroke.
+    session_->setCurrentStep(5);
+    const QList<QDoubleSpinBox*> boxes = threshold_->findChildren<QDoubleSpinBox*>();
+    QCOMPARE(boxes.size(), 2);
+    QDoubleSpinBox* min_box = boxes[0];
+    QDoubleSpinBox* max_box = boxes[1];
+    QSignalSpy shown(views_.get(), &SideBySideView::shown);
+    const auto type = [](QDoubleSpinBox* box, const QString& text) {
+      box->setFocus();
+      box->selectAll();
+      QTest::keyClicks(box, text);
+      QTest::keyClick(box, Qt::Key_Return);
+    };
+    type(min_box, "0.1");
+    type(max_box, "0.97");
+    QCOMPARE(views_->threshold().min, 0.1);
+    QCOMPARE(views_->threshold().max, 0.97);
+    QCOMPARE(min_box->value(), 0.1);
+    QCOMPARE(max_box->value(), 0.97);
+    // The status bar's count follows the views' redraws.
+    QVERIFY(shown.count() >= 2);
+    QCOMPARE(views_->shownCellCount(), cellsIn(*session_->mapAfter(5), views_->threshold()));
+    threshold_->setRange(0.5, 1.0);
+  }
+
+  void wheelOverAnUnfocusedValueBoxLeavesItsValue() {
+    QDoubleSpinBox* min_box = threshold_->findChildren<QDoubleSpinBox*>().at(0);
+    min_box->clearFocus();
+    const double before = min_box->value();
+    QWheelEvent wheel(QPointF(5, 5), min_box->mapToGlobal(QPoint(5, 5)), QPoint(0, 120),
+                      QPoint(0, 120), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(min_box, &wheel);
+    QCOMPARE(min_box->value(), before);
   }
 
   void rerunFromAStepReplacesTheLaterSteps() {

@@ -16,6 +16,7 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolygon.h>
+#include <vtkRenderer.h>
 #include <vtkUnsignedCharArray.h>
 
 #include "pvgrid/Error.h"
@@ -25,6 +26,7 @@
 #include "pvgrid/offscreen/OffscreenRender.h"
 #include "pvgrid/scene/vtk/IsoSurface.h"
 #include "pvgrid/scene/vtk/MapActors.h"
+#include "pvgrid/scene/vtk/SceneBuilder.h"
 #include "pvgrid/scene/vtk/TrajectoryActor.h"
 #include "pvgrid/scene/vtk/VoxelMesh.h"
 
@@ -370,6 +372,23 @@ class TestVoxelScene : public QObject {
     QVERIFY_EXCEPTION_THROWN(buildIsoSurface(volume, 1.0), InvalidArgument);
     vtkSmartPointer<vtkImageData> image = denseVolumeToImage(volume);
     QCOMPARE(image->GetNumberOfPoints(), vtkIdType(343));
+  }
+
+  void aThresholdThatSelectsNothingShowsNoScalarBar() {
+    // An empty range (e.g. (0, 0] typed in the workbench) draws no cell: its colour scale, all
+    // ticks at the same value, would only mislead.
+    SceneSpec scene;
+    VoxelLayer layer;
+    layer.grid = gridWith(cube({0, 0, 0}, 2), 0.9);
+    scene.voxels.push_back(layer);
+    const SceneBuilder builder;
+    vtkNew<vtkRenderer> shown;
+    QVERIFY(builder.populate(*shown, scene, 400, 300).scalar_bar);
+    scene.voxels.front().range = {0.0, 0.0, true};
+    vtkNew<vtkRenderer> empty;
+    const SceneSummary summary = builder.populate(*empty, scene, 400, 300);
+    QCOMPARE(summary.voxel_cells, std::size_t(0));
+    QVERIFY(!summary.scalar_bar);
   }
 
   void renderedVoxelsShowTheirColourFromAbove() {

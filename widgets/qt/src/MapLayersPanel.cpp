@@ -12,6 +12,7 @@
 #include <QtConcurrent>
 
 #include "MapLayerJob.h"
+#include "ValueBoxes.h"
 #include "pvgrid/widgets/SceneView.h"
 #include "pvgrid/widgets/SideBySideView.h"
 #include "pvgrid/widgets/WorkbenchSession.h"
@@ -35,14 +36,6 @@ SceneSpec sceneOf(std::optional<ArrowLayer> arrows) {
   if (arrows)
     spec.arrows.push_back(std::move(*arrows));
   return spec;
-}
-
-QDoubleSpinBox* spinBox(QWidget* parent, double min, double max, double step, int decimals) {
-  auto* box = new QDoubleSpinBox(parent);
-  box->setRange(min, max);
-  box->setSingleStep(step);
-  box->setDecimals(decimals);
-  return box;
 }
 
 }  // namespace
@@ -78,11 +71,12 @@ void MapLayersPanel::buildUi() {
   spacing_ = new QSpinBox(this);
   spacing_->setRange(1, 50);
   spacing_->setSuffix(tr(" cells"));
+  guardValueBox(spacing_);
   form->addRow(arrows_);
   form->addRow(tr("spacing"), spacing_);
   streamlines_ =
       new QCheckBox(tr("streamlines (around the picked cell, else from the arrows)"), this);
-  length_ = spinBox(this, 0.1, 100.0, 0.5, 1);
+  length_ = valueBox(this, 0.1, 100.0, 1, 0.5);
   length_->setSuffix(tr(" m"));
   form->addRow(streamlines_);
   form->addRow(tr("length"), length_);
@@ -90,7 +84,7 @@ void MapLayersPanel::buildUi() {
   form->addRow(path_);
   auto* goal = new QHBoxLayout;
   for (auto*& box : goal_) {
-    box = spinBox(this, -1e4, 1e4, 0.1, 2);
+    box = valueBox(this, -1e4, 1e4, 2, 0.1);
     goal->addWidget(box);
   }
   form->addRow(tr("goal x, y, z"), goal);
@@ -98,7 +92,7 @@ void MapLayersPanel::buildUi() {
   goal_note_->setWordWrap(true);
   form->addRow(goal_note_);
   trajectory_ = new QCheckBox(tr("trajectory: prior, measurement, posterior"), this);
-  sigma_ = spinBox(this, 0.0, 100.0, 0.5, 1);
+  sigma_ = valueBox(this, 0.0, 100.0, 1, 0.5);
   sigma_->setSuffix(tr(" sigma"));
   form->addRow(trajectory_);
   form->addRow(tr("ellipsoids"), sigma_);

@@ -11,25 +11,12 @@
 
 #include <initializer_list>
 
+#include "ValueBoxes.h"
 #include "pvgrid/map/VoxelGrid.h"
 #include "pvgrid/pose/PoseFilter.h"
 #include "pvgrid/widgets/WorkbenchSession.h"
 
 namespace pvgrid::widgets {
-namespace {
-
-QDoubleSpinBox* spin(QWidget* parent, double min, double max, int decimals, double step,
-                     const QString& tip) {
-  auto* box = new QDoubleSpinBox(parent);
-  box->setRange(min, max);
-  box->setDecimals(decimals);
-  box->setSingleStep(step);
-  box->setToolTip(tip);
-  return box;
-}
-
-}  // namespace
-
 RegistrationPanel::RegistrationPanel(WorkbenchSession& session, QWidget* parent)
     : QWidget(parent), session_(session) {
   auto* form = new QFormLayout(this);
@@ -41,13 +28,13 @@ RegistrationPanel::RegistrationPanel(WorkbenchSession& session, QWidget* parent)
          "odometry: prior only; matching: scan matching only"));
   mode_ = new QComboBox(this);
   mode_->addItems({"relaxed", "crisp"});
-  resolution_ = spin(this, 0.01, 1.0, 3, 0.01, tr("cell edge length, metres"));
-  hit_ = spin(this, 0.501, 0.999, 3, 0.01, tr("probability of a hit"));
-  miss_ = spin(this, 0.001, 0.499, 3, 0.01, tr("probability of a miss"));
-  clamp_min_ = spin(this, 0.001, 0.499, 4, 0.01, tr("lower clamping bound"));
-  clamp_max_ = spin(this, 0.501, 0.999, 4, 0.01, tr("upper clamping bound"));
-  tau_ = spin(this, 0.05, 20.0, 2, 0.1, tr("relaxation tau of p = 1 / (1 + exp(-L / tau))"));
-  epsilon_ = spin(this, 0.0, 1.0, 3, 0.01, tr("odometry error coefficient epsilon"));
+  resolution_ = valueBox(this, 0.01, 1.0, 3, 0.01, tr("cell edge length, metres"));
+  hit_ = valueBox(this, 0.501, 0.999, 3, 0.01, tr("probability of a hit"));
+  miss_ = valueBox(this, 0.001, 0.499, 3, 0.01, tr("probability of a miss"));
+  clamp_min_ = valueBox(this, 0.001, 0.499, 4, 0.01, tr("lower clamping bound"));
+  clamp_max_ = valueBox(this, 0.501, 0.999, 4, 0.01, tr("upper clamping bound"));
+  tau_ = valueBox(this, 0.05, 20.0, 2, 0.1, tr("relaxation tau of p = 1 / (1 + exp(-L / tau))"));
+  epsilon_ = valueBox(this, 0.0, 1.0, 3, 0.01, tr("odometry error coefficient epsilon"));
   form->addRow(tr("filter"), filter_);
   form->addRow(tr("mode"), mode_);
   form->addRow(tr("resolution (m)"), resolution_);

@@ -161,6 +161,7 @@ void SideBySideView::showStep(int step, bool refit) {
       fitted_both_ = true;
     }
   }
+  emit shown();
 }
 
 }  // namespace pvgrid::widgets

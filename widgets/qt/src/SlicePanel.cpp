@@ -14,6 +14,7 @@
 #include <cmath>
 #include <limits>
 
+#include "ValueBoxes.h"
 #include "pvgrid/analysis/DenseVolume.h"
 #include "pvgrid/map/VoxelGrid.h"
 #include "pvgrid/scene/SceneSpec.h"
@@ -68,7 +69,7 @@ SlicePanel::SlicePanel(WorkbenchSession& session, SideBySideView& views, SliceVi
   offset_->setPrefix(tr("offset "));
   offset_->setSuffix(tr(" m"));
   offset_->setDecimals(3);
-  offset_->setKeyboardTracking(false);
+  guardValueBox(offset_);
   layout->addWidget(offset_);
   show_3d_ = new QCheckBox(tr("Show in 3D"), this);
   show_3d_->setChecked(true);

@@ -9,6 +9,7 @@
 #include <QTimer>
 #include <QToolButton>
 
+#include "ValueBoxes.h"
 #include "pvgrid/widgets/WorkbenchSession.h"
 
 namespace pvgrid::widgets {
@@ -43,6 +44,7 @@ StepperPanel::StepperPanel(WorkbenchSession& session, QWidget* parent)
   speed_->setValue(2);
   speed_->setSuffix(tr(" steps/s"));
   speed_->setToolTip(tr("Playback speed"));
+  guardValueBox(speed_);
   timer_ = new QTimer(this);
 
   for (QWidget* w : std::initializer_list<QWidget*>{first_button, previous_button, play_,

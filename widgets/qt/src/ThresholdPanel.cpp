@@ -8,6 +8,7 @@
 #include <QSignalBlocker>
 #include <QVBoxLayout>
 
+#include "ValueBoxes.h"
 #include "pvgrid/analysis/Histogram.h"
 #include "pvgrid/map/VoxelGrid.h"
 #include "pvgrid/widgets/HistogramRangeWidget.h"
@@ -28,6 +29,7 @@ ThresholdPanel::ThresholdPanel(WorkbenchSession& session, SideBySideView& views,
     box->setRange(0.0, 1.0);
     box->setDecimals(3);
     box->setSingleStep(0.01);
+    guardValueBox(box);
   }
   min_->setPrefix(tr("p > "));
   max_->setPrefix(tr("p <= "));

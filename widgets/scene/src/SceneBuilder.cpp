@@ -121,7 +121,8 @@ SceneSummary SceneBuilder::populate(vtkRenderer& renderer, const SceneSpec& spec
     for (const auto& prop : built.props)
       renderer.AddViewProp(prop);
     summary.bounds.extend(built.bounds);
-    if (!bar && built.coloring)
+    // A layer that draws nothing (an empty threshold range) has no scale to show.
+    if (!bar && built.coloring && built.items > 0)
       bar = built.coloring;
   };
   for (const VoxelLayer& layer : spec.voxels) {

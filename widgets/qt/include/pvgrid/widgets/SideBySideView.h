@@ -49,6 +49,11 @@ class SideBySideView : public QWidget {
   /// Shows the current step again (after an option changed).
   void refresh();
 
+ signals:
+  /// Both views show the current step with the current options (shownCellCount() is up to
+  /// date): after every step change, threshold, height or context change.
+  void shown();
+
  private:
   void showStep(int step, bool refit);
   /// What both views' cameras fit to (their dataBounds together).
