@@ -13,7 +13,9 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <memory>
 #include <optional>
+#include <string>
 
 #include "MainWindow.h"
 #include "pvgrid/Version.h"
@@ -35,19 +37,37 @@ void fail(const QString& message) {
   std::exit(1);
 }
 
+/// True when the arguments ask only for --help or --version: those are printed without a
+/// display (a QCoreApplication), so they work over ssh and in scripts.
+bool printsOnly(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "-h" || arg == "--help" || arg == "-?" || arg == "--help-all" || arg == "-v" ||
+        arg == "--version") {
+      return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  QApplication app(argc, argv);
-  QApplication::setOrganizationName("pvgrid");
-  QApplication::setApplicationName("pvgrid-workbench");
-  QApplication::setApplicationVersion(pvgrid::version());
-  QGuiApplication::setDesktopFileName("io.github.pvgrid.Workbench");
-  QApplication::setWindowIcon(QIcon::fromTheme("io.github.pvgrid.Workbench"));
-  // Multisampling: the saved choice, else on for hardware OpenGL only (View > Smooth edges).
-  const QVariant smooth = QSettings().value("view/antialiasing");
-  pvgrid::widgets::setupViewGraphics(smooth.isValid() ? std::optional<bool>(smooth.toBool())
-                                                      : std::nullopt);
+  const bool prints_only = printsOnly(argc, argv);
+  const std::unique_ptr<QCoreApplication> app = prints_only
+                                                    ? std::make_unique<QCoreApplication>(argc, argv)
+                                                    : std::make_unique<QApplication>(argc, argv);
+  QCoreApplication::setOrganizationName("pvgrid");
+  QCoreApplication::setApplicationName("pvgrid-workbench");
+  QCoreApplication::setApplicationVersion(pvgrid::version());
+  if (!prints_only) {
+    QGuiApplication::setDesktopFileName("io.github.pvgrid.Workbench");
+    QApplication::setWindowIcon(QIcon::fromTheme("io.github.pvgrid.Workbench"));
+    // Multisampling: the saved choice, else on for hardware OpenGL only (View > Smooth edges).
+    const QVariant smooth = QSettings().value("view/antialiasing");
+    pvgrid::widgets::setupViewGraphics(smooth.isValid() ? std::optional<bool>(smooth.toBool())
+                                                        : std::nullopt);
+  }
 
   QCommandLineParser parser;
   parser.setApplicationDescription(
@@ -73,7 +93,7 @@ int main(int argc, char** argv) {
                                  "X,Y,Z:NX,NY,NZ");
   parser.addOptions(
       {step, filter, threshold, resolution, hide_ceiling, slice, screenshot, size, quit});
-  parser.process(app);
+  parser.process(*app);  // --help and --version print and exit here
 
   pvgrid::workbench::MainWindow window;
   if (parser.isSet(size)) {

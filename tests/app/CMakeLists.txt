@@ -116,4 +116,9 @@ if(PVGRID_BUILD_GUI)
   pvgrid_add_window_golden_test(NAME workbench_window TOLERANCE 0.02  # text antialiasing, points
     ARGS ${PROJECT_SOURCE_DIR}/sample_data/box-room --resolution 0.1 --step 2 --hide-ceiling
          --size 1280x800 --quit)
+  # --help needs no display (it used to abort: no xcb platform plugin without X).
+  add_test(NAME workbench_help_without_display COMMAND pvgrid-workbench --help)
+  set_tests_properties(workbench_help_without_display PROPERTIES
+    ENVIRONMENT "DISPLAY=;QT_QPA_PLATFORM=" PASS_REGULAR_EXPRESSION "--screenshot <FILE>"
+    TIMEOUT ${PVGRID_SHORT_TEST_TIMEOUT})
 endif()
