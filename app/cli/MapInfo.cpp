@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -35,6 +36,9 @@ nlohmann::ordered_json optionsJson(const OccupancyOptions& o) {
 
 int describeMapFile(const std::string& path, bool json) {
   const std::string format = mapFormatOf(path);
+  // .pvg files keep the map's options; OctoMap files keep none (the grid then has pvgrid's
+  // defaults, OctoMap's own probabilities, which classify the cells).
+  const bool stored = format == "pvg";
   const VoxelGrid grid = readMapFile(path);
   const CellCounts counts = grid.counts();
   const CellBox box = grid.bounds();
@@ -66,7 +70,10 @@ int describeMapFile(const std::string& path, bool json) {
       j["cell_bounds"] = nullptr;
     }
     j["sweeps"] = grid.sweepCount();
+    j["options_stored"] = stored;
     j["options"] = optionsJson(grid.options());
+    if (!stored)
+      j["options"]["mode"] = nullptr;  // OctoMap files do not say how the map was integrated
     std::cout << j.dump() << "\n";
     return 0;
   }
@@ -85,9 +92,11 @@ int describeMapFile(const std::string& path, bool json) {
               << (box.max.y + 1) * r << ", " << (box.max.z + 1) * r << "] m\n";
   }
   std::cout << std::defaultfloat << "  sweeps:     " << grid.sweepCount() << "\n"
-            << "  options:    " << modeName(o.mode) << ", hit " << o.prob_hit << ", miss "
-            << o.prob_miss << ", clamp " << o.clamp_min << "-" << o.clamp_max << ", threshold "
-            << o.occupancy_threshold << "\n";
+            << "  options:    "
+            << (stored ? std::string(modeName(o.mode)) + ", "
+                       : std::string("not stored in OctoMap files; read with "))
+            << "hit " << o.prob_hit << ", miss " << o.prob_miss << ", clamp " << o.clamp_min << "-"
+            << o.clamp_max << ", threshold " << o.occupancy_threshold << "\n";
   return 0;
 }
 

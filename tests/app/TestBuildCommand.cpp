@@ -98,6 +98,8 @@ class TestBuildCommand : public QObject {
     QCOMPARE(j["sweeps"].toInt(), int(expected.size()));
     QVERIFY(j["bounds"].isObject());
     QVERIFY(j["options"].isObject());
+    QVERIFY(j["options_stored"].toBool());
+    QCOMPARE(j["options"].toObject()["mode"].toString(), QString("crisp"));
   }
   void buildWritesOctomapFilesByExtension() {
     const QString map = temporary("build-bt") + "/corner.bt";
@@ -110,6 +112,11 @@ class TestBuildCommand : public QObject {
     const QJsonObject j = QJsonDocument::fromJson(info.out.toUtf8()).object();
     QCOMPARE(j["format"].toString(), QString("bt"));
     QVERIFY(j["occupied"].toDouble() > 0);
+    // A .bt keeps no options: info says so instead of naming a mode.
+    QVERIFY(!j["options_stored"].toBool());
+    QVERIFY(j["options"].toObject()["mode"].isNull());
+    const Run text = runPvgrid({"info", map});
+    QVERIFY(text.out.contains("not stored in OctoMap files"));
   }
   void benchPrintsEveryRequiredKey() {
     const Run run = runPvgrid({"bench", "--against", "octomap", "--resolution", "0.1,0.2",

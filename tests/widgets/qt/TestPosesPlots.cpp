@@ -165,6 +165,11 @@ class TestPosesPlots : public QObject {
              qPrintable(QString("axis top %1 ms for a tallest bar of %2 ms")
                             .arg(runtime_y.y())
                             .arg(runtime_max)));
+    // The compression axis holds every point (it goes below 0 when a map has more occupied
+    // cells than raw points).
+    const QPointF compression_y = plots_->axisRange(Chart::Compression, Qt::Vertical);
+    for (const QPointF& p : ratio)
+      QVERIFY(p.y() >= compression_y.x() && p.y() <= compression_y.y());
     QCOMPARE(plots_->seriesNames(Chart::PoseError), QStringList({"rbf [mm]", "rbf [deg]"}));
     for (const Chart chart : {Chart::Runtime, Chart::PoseError, Chart::Accuracy})
       QCOMPARE(plots_->markerStep(chart), double(session_->currentStep()));

@@ -40,6 +40,14 @@ double maxY(const QXYSeries* series) {
   return max;
 }
 
+/// Smallest y of `series`, 0 when empty.
+double minY(const QXYSeries* series) {
+  double min = 0.0;
+  for (const QPointF& p : series->pointsVector())
+    min = std::min(min, p.y());
+  return min;
+}
+
 /// Colours of the filters' pose-error series, in order of appearance.
 QColor filterColor(std::size_t i) {
   static const QColor kColors[] = {QColor(31, 119, 180), QColor(214, 39, 40),
@@ -323,7 +331,11 @@ void PlotsPanel::rescale() {
   plots_[static_cast<int>(Chart::Accuracy)].chart->setTitle(
       f1_->count() == 0 ? tr("Accuracy (no ground truth)")
                         : tr("Accuracy of the map after each step"));
-  plots_[static_cast<int>(Chart::Compression)].y->setRange(0.0, axisTop(maxY(compression_)));
+  // Below zero when a map has more occupied cells than raw points (sparse scans at a fine
+  // resolution, e.g. 3DTK scans at 5 cm: 0.6 points per cell, log10 -0.2).
+  const double lowest = minY(compression_);
+  plots_[static_cast<int>(Chart::Compression)].y->setRange(lowest < 0.0 ? 1.1 * lowest : 0.0,
+                                                           axisTop(maxY(compression_)));
   for (Plot& plot : plots_) {
     if (&plot != &plots_[static_cast<int>(Chart::Accuracy)])
       plot.y->applyNiceNumbers();
