@@ -59,6 +59,7 @@ add_library(pvgrid_core
   src/map/RayCast.cpp
   src/map/RelaxedIntegrator.cpp
   src/map/VoxelGrid.cpp
+  src/analysis/Ceiling.cpp
   src/analysis/DenseVolume.cpp
   src/analysis/Gradient.cpp
   src/analysis/GradientArrows.cpp

@@ -22,6 +22,7 @@
 #include <vtkVersion.h>
 
 #include "pvgrid/Version.h"
+#include "pvgrid/analysis/Ceiling.h"
 #include "pvgrid/map/VoxelGrid.h"
 #include "pvgrid/widgets/CellPickPanel.h"
 #include "pvgrid/widgets/CursorProbe.h"
@@ -148,11 +149,12 @@ void MainWindow::setCeilingHidden(bool hidden) {
   std::optional<double> max_z;
   const int last = session_->completedSteps() - 1;
   if (hidden && last >= 0) {
-    // The top 4 cells of the registered map: a room's ceiling, seen from above.
-    const VoxelGrid& map = *session_->mapAfter(last);
-    const CellBox box = map.bounds();
-    if (!box.isEmpty())
-      max_z = map.centerOf(box.max).z() - 4 * map.resolution();
+    // The registered map's ceiling (its top large layer of occupied cells), seen from above.
+    max_z = ceilingCut(*session_->mapAfter(last));
+    if (!max_z)
+      statusBar()->showMessage(tr("Hide the ceiling: this map has no ceiling (no large layer "
+                                  "of occupied cells at the top)"),
+                               8000);
   }
   views_->setMaxHeight(max_z);
 }

@@ -86,7 +86,8 @@ int main(int argc, char** argv) {
   const QCommandLineOption threshold("threshold", "cells shown: p in (P_MIN, P_MAX]",
                                      "P_MIN:P_MAX");
   const QCommandLineOption resolution("resolution", "map resolution in metres (default 0.05)", "R");
-  const QCommandLineOption hide_ceiling("hide-ceiling", "hide the top of the map (a ceiling)");
+  const QCommandLineOption hide_ceiling("hide-ceiling",
+                                        "hide the room's ceiling (nothing when the map has none)");
   const QCommandLineOption slice("slice",
                                  "slice the map on the plane through X,Y,Z (metres) with normal "
                                  "NX,NY,NZ, as pvgrid render --slice",

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "AnalysisFixtures.h"
+#include "pvgrid/analysis/Ceiling.h"
 #include "pvgrid/analysis/Histogram.h"
 #include "pvgrid/analysis/Threshold.h"
 
@@ -34,6 +35,47 @@ void bruteForce(const VoxelGrid& grid, double lo, double hi, std::size_t& observ
 class TestSelection : public QObject {
   Q_OBJECT
  private slots:
+  void ceilingIsTheTopLargeLayerOfARoomAndNothingOutdoors() {
+    OccupancyOptions o;
+    o.resolution = 0.1;
+    const float occupied = 2.0f;
+    // A room 4 x 3 m, 2.5 m high: floor at z index 0, ceiling at 24, walls in between, and a
+    // lamp hanging 2 layers above the ceiling's layer (stray cells above the ceiling).
+    VoxelGrid room(o);
+    for (int x = 0; x < 40; ++x) {
+      for (int y = 0; y < 30; ++y) {
+        room.setLogOdds({x, y, 0}, occupied);
+        room.setLogOdds({x, y, 24}, occupied);
+      }
+    }
+    for (int z = 1; z < 24; ++z) {
+      for (int x = 0; x < 40; ++x) {
+        room.setLogOdds({x, 0, z}, occupied);
+        room.setLogOdds({x, 29, z}, occupied);
+      }
+    }
+    room.setLogOdds({20, 15, 26}, occupied);
+    room.setLogOdds({5, 5, 40}, -1.0f);  // free space above changes nothing
+    const std::optional<double> cut = ceilingCut(room);
+    QVERIFY(cut.has_value());
+    QCOMPARE(*cut, room.centerOf({0, 0, 24}).z() - 4 * 0.1);
+    CeilingOptions two;
+    two.layers = 2;
+    QCOMPARE(*ceilingCut(room, two), room.centerOf({0, 0, 24}).z() - 2 * 0.1);
+
+    // Outdoors: a ground plane, a building's walls and a few stray cells high up: no ceiling,
+    // nothing hidden (the old rule cut 4 layers below the highest stray cell).
+    VoxelGrid outdoors(o);
+    for (int x = 0; x < 100; ++x)
+      for (int y = 0; y < 100; ++y)
+        outdoors.setLogOdds({x, y, 0}, occupied);
+    for (int z = 1; z < 60; ++z)
+      for (int x = 10; x < 40; ++x)
+        outdoors.setLogOdds({x, 10, z}, occupied);
+    outdoors.setLogOdds({50, 50, 94}, occupied);
+    QVERIFY(!ceilingCut(outdoors).has_value());
+    QVERIFY(!ceilingCut(VoxelGrid(o)).has_value());
+  }
   void thresholdCountsEqualABruteForceCount() {
     const VoxelGrid grid = test::randomGrid(9, 1500, {-10, -7, -3}, {12, 9, 8});
     for (const auto& range : {std::pair<double, double>(0.3, 0.8), {0.5, 1.0}, {0.0, 0.2}}) {
