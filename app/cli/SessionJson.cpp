@@ -29,6 +29,11 @@ void addStepFields(nlohmann::ordered_json& j, const StepRecord& r) {
     j["match_fitness"] = nullptr;
   }
   j["match_accepted"] = r.match.accepted;
+  // Why a match was refused (not converged, inlier share, fitness, degenerate); null otherwise.
+  if (r.match.reason.empty())
+    j["match_reason"] = nullptr;
+  else
+    j["match_reason"] = r.match.reason;
   j["step_ms"] = r.timings.step_ms;
   j["conversion_ms"] = r.timings.conversion_ms;
   j["matching_ms"] = r.timings.matching_ms;

@@ -86,6 +86,14 @@ class TestEvalCommand : public QObject {
     }
     QVERIFY(lines[0]["match_fitness"].isNull());  // nothing to match stop 0 against
     QVERIFY(lines[1]["match_fitness"].toDouble() > 0.0);
+    // A used match has no reason; a refused one says why (e.g. "not converged within ...").
+    for (int k = 0; k < 3; ++k) {
+      QVERIFY(lines[k].contains("match_reason"));
+      if (lines[k]["match_accepted"].toBool())
+        QVERIFY(lines[k]["match_reason"].isNull());
+      else if (k > 0)
+        QVERIFY(!lines[k]["match_reason"].toString().isEmpty());
+    }
     // pose: x, y, z in metres, then roll, pitch, yaw in degrees (stop 1 is at yaw ~3 degrees).
     const QJsonArray pose = lines[1]["pose"].toArray();
     QVERIFY(std::abs(pose[0].toDouble() - 2.1) < 0.05);
