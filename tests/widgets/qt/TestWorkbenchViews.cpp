@@ -1,6 +1,8 @@
 #include <QApplication>
+#include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
+#include <QLabel>
 #include <QSignalSpy>
 #include <QWheelEvent>
 #include <QtTest>
@@ -14,6 +16,7 @@
 #include "pvgrid/map/VoxelGrid.h"
 #include "pvgrid/registration/RegistrationSession.h"
 #include "pvgrid/widgets/OpenAction.h"
+#include "pvgrid/widgets/RegistrationPanel.h"
 #include "pvgrid/widgets/SceneView.h"
 #include "pvgrid/widgets/ScreenshotAction.h"
 #include "pvgrid/widgets/SideBySideView.h"
@@ -155,6 +158,14 @@ class TestWorkbenchViews : public QObject {
     // The status bar's count follows the views' redraws.
     QVERIFY(shown.count() >= 2);
     QCOMPARE(views_->shownCellCount(), cellsIn(*session_->mapAfter(5), views_->threshold()));
+    // A height limit (the hidden ceiling) changes the panel's count too, not only the views'.
+    views_->setMaxHeight(1.0);
+    const QString shown_text = QString::number(views_->shownCellCount()) + " cells shown";
+    bool panel_follows = false;
+    for (QLabel* label : threshold_->findChildren<QLabel*>())
+      panel_follows |= label->text().startsWith(shown_text);
+    QVERIFY2(panel_follows, qPrintable(shown_text));
+    views_->setMaxHeight(std::nullopt);
     threshold_->setRange(0.5, 1.0);
   }
 
@@ -166,6 +177,25 @@ class TestWorkbenchViews : public QObject {
                       QPoint(0, 120), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
     QApplication::sendEvent(min_box, &wheel);
     QCOMPARE(min_box->value(), before);
+  }
+
+  void registrationPanelSetsTheMatchingCost() {
+    // The 3DTK scans need point-to-plane (docs/registration.md): the panel offers the
+    // matcher's costs, as pvgrid build --method.
+    RegistrationPanel panel(*session_);
+    QComboBox* method = nullptr;
+    for (QComboBox* box : panel.findChildren<QComboBox*>()) {
+      if (box->findText("point-to-plane") >= 0)
+        method = box;
+    }
+    QVERIFY(method != nullptr);
+    QCOMPARE(method->currentText(), QString("gicp"));  // the session's default
+    method->setCurrentText("point-to-plane");
+    QCOMPARE(panel.options().matcher.method, MatchMethod::PointToPlane);
+    RegistrationOptions o = panel.options();
+    o.matcher.method = MatchMethod::PointToPoint;
+    panel.setOptions(o);
+    QCOMPARE(method->currentText(), QString("point-to-point"));
   }
 
   void rerunFromAStepReplacesTheLaterSteps() {

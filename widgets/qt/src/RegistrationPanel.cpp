@@ -14,6 +14,7 @@
 #include "ValueBoxes.h"
 #include "pvgrid/map/VoxelGrid.h"
 #include "pvgrid/pose/PoseFilter.h"
+#include "pvgrid/registration/ScanMatcher.h"
 #include "pvgrid/widgets/WorkbenchSession.h"
 
 namespace pvgrid::widgets {
@@ -28,6 +29,13 @@ RegistrationPanel::RegistrationPanel(WorkbenchSession& session, QWidget* parent)
          "odometry: prior only; matching: scan matching only"));
   mode_ = new QComboBox(this);
   mode_->addItems({"relaxed", "crisp"});
+  method_ = new QComboBox(this);
+  for (const MatchMethod m :
+       {MatchMethod::Gicp, MatchMethod::PointToPlane, MatchMethod::PointToPoint})
+    method_->addItem(matchMethodName(m));
+  method_->setToolTip(
+      tr("scan matching cost (pvgrid build --method): gicp; point-to-plane, which real outdoor "
+         "scans such as the 3DTK ones need (docs/registration.md); point-to-point"));
   resolution_ = valueBox(this, 0.01, 1.0, 3, 0.01, tr("cell edge length, metres"));
   hit_ = valueBox(this, 0.501, 0.999, 3, 0.01, tr("probability of a hit"));
   miss_ = valueBox(this, 0.001, 0.499, 3, 0.01, tr("probability of a miss"));
@@ -37,6 +45,7 @@ RegistrationPanel::RegistrationPanel(WorkbenchSession& session, QWidget* parent)
   epsilon_ = valueBox(this, 0.0, 1.0, 3, 0.01, tr("odometry error coefficient epsilon"));
   form->addRow(tr("filter"), filter_);
   form->addRow(tr("mode"), mode_);
+  form->addRow(tr("matching"), method_);
   form->addRow(tr("resolution (m)"), resolution_);
   form->addRow(tr("hit"), hit_);
   form->addRow(tr("miss"), miss_);
@@ -86,6 +95,7 @@ RegistrationOptions RegistrationPanel::options() const {
   options.occupancy.clamp_max = clamp_max_->value();
   options.occupancy.tau = tau_->value();
   options.filter_options.odometry_epsilon = epsilon_->value();
+  options.matcher.method = parseMatchMethod(method_->currentText().toStdString());
   return options;
 }
 
@@ -99,6 +109,7 @@ void RegistrationPanel::setOptions(const RegistrationOptions& options) {
   clamp_max_->setValue(options.occupancy.clamp_max);
   tau_->setValue(options.occupancy.tau);
   epsilon_->setValue(options.filter_options.odometry_epsilon);
+  method_->setCurrentText(matchMethodName(options.matcher.method));
 }
 
 void RegistrationPanel::rerunFromCurrentStep() {
@@ -144,8 +155,9 @@ void RegistrationPanel::refreshState() {
     clamp_max_->setValue(o.clamp_max);
     tau_->setValue(o.tau);
   }
-  for (QWidget* field : std::initializer_list<QWidget*>{filter_, mode_, resolution_, hit_, miss_,
-                                                        clamp_min_, clamp_max_, tau_, epsilon_})
+  for (QWidget* field :
+       std::initializer_list<QWidget*>{filter_, mode_, method_, resolution_, hit_, miss_,
+                                       clamp_min_, clamp_max_, tau_, epsilon_})
     field->setEnabled(!map_only);
   if (showing_map_ && !map_only)
     setOptions(session_.registrationOptions());  // a dataset again: the session's options

@@ -63,6 +63,8 @@ ThresholdPanel::ThresholdPanel(WorkbenchSession& session, SideBySideView& views,
     refreshHistogram();
     refreshCounts();
   });
+  // Every redraw (threshold, the hidden ceiling, a step) changes the count of shown cells.
+  connect(&views_, &SideBySideView::shown, this, &ThresholdPanel::refreshCounts);
   refreshHistogram();
   refreshCounts();
 }

@@ -39,6 +39,7 @@ class RegistrationPanel : public QWidget {
   WorkbenchSession& session_;
   QComboBox* filter_ = nullptr;
   QComboBox* mode_ = nullptr;
+  QComboBox* method_ = nullptr;
   QDoubleSpinBox* resolution_ = nullptr;
   QDoubleSpinBox* hit_ = nullptr;
   QDoubleSpinBox* miss_ = nullptr;
