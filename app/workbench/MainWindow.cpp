@@ -93,8 +93,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(new CursorProbe(*views_, this), &CursorProbe::textChanged, cursor, &QLabel::setText);
   // A reading belongs to the scene under the mouse: a new step (from the keyboard) clears it.
   connect(session_, &WorkbenchSession::stepChanged, cursor, &QLabel::clear);
-  connect(session_, &WorkbenchSession::stepChanged, this, &MainWindow::refreshStatus);
-  // Threshold and height changes redraw the map without a step change.
+  // The views redraw on every step change and on threshold and height changes.
   connect(views_, &SideBySideView::shown, this, &MainWindow::refreshStatus);
   connect(session_, &WorkbenchSession::stepCompleted, this, [this] {
     if (ceiling_hidden_)

@@ -353,12 +353,14 @@ bool lanesEnabled() {
 #endif
 }
 
-}  // namespace
-
+/// Whether traceAndMarkAll runs the four-lane DDA (the CPU has AVX2 and PVGRID_SCALAR_DDA is
+/// unset or 0), decided once.
 bool batchTraceUsesLanes() {
   static const bool enabled = lanesEnabled();
   return enabled;
 }
+
+}  // namespace
 
 void traceAndMarkAll(const std::vector<TraceJob>& jobs, double resolution, double inv_resolution,
                      NearFieldMarks& near, SweepMarks& marks, std::size_t& steps,

@@ -105,10 +105,6 @@ void traceAndMarkAll(const std::vector<TraceJob>& jobs, double resolution, doubl
                      NearFieldMarks& near, SweepMarks& marks, std::size_t& steps,
                      std::size_t& skipped);
 
-/// Whether traceAndMarkAll runs the four-lane DDA (the CPU has AVX2 and PVGRID_SCALAR_DDA is
-/// unset or 0).
-bool batchTraceUsesLanes();
-
 /// Casts the beams of the chunks this thread takes from `queue` into `marks`, the loop both
 /// integrators share: the near-field cube is centred on the sweep's first origin; a Hit beam
 /// within options.max_range (any range when it is < 0) goes to hit(origin, point), which handles

@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "pvgrid/registration/StepRecord.h"
 #include "pvgrid/widgets/WorkbenchSession.h"
@@ -32,20 +33,14 @@ double axisTop(double max) {
   return max > 0.0 && std::isfinite(max) ? 1.1 * max : 1.0;
 }
 
-/// Largest y of `series`, 0 when empty.
-double maxY(const QXYSeries* series) {
-  double max = 0.0;
-  for (const QPointF& p : series->pointsVector())
-    max = std::max(max, p.y());
-  return max;
-}
-
-/// Smallest y of `series`, 0 when empty.
-double minY(const QXYSeries* series) {
-  double min = 0.0;
-  for (const QPointF& p : series->pointsVector())
-    min = std::min(min, p.y());
-  return min;
+/// Smallest and largest y of `series` together with 0 (both 0 when empty).
+std::pair<double, double> yExtent(const QXYSeries* series) {
+  std::pair<double, double> extent{0.0, 0.0};
+  for (const QPointF& p : series->pointsVector()) {
+    extent.first = std::min(extent.first, p.y());
+    extent.second = std::max(extent.second, p.y());
+  }
+  return extent;
 }
 
 /// Colours of the filters' pose-error series, in order of appearance.
@@ -314,8 +309,8 @@ void PlotsPanel::rescale() {
   plots_[static_cast<int>(Chart::Runtime)].y->setRange(0.0, axisTop(runtime));
   double mm = 0.0, deg = 0.0;
   for (const auto& [filter, series] : filters_) {
-    mm = std::max(mm, maxY(series.translation));
-    deg = std::max(deg, maxY(series.rotation));
+    mm = std::max(mm, yExtent(series.translation).second);
+    deg = std::max(deg, yExtent(series.rotation).second);
   }
   plots_[static_cast<int>(Chart::PoseError)].y->setRange(0.0, axisTop(mm));
   rotation_axis_->setRange(0.0, axisTop(deg));
@@ -333,9 +328,9 @@ void PlotsPanel::rescale() {
                         : tr("Accuracy of the map after each step"));
   // Below zero when a map has more occupied cells than raw points (sparse scans at a fine
   // resolution, e.g. 3DTK scans at 5 cm: 0.6 points per cell, log10 -0.2).
-  const double lowest = minY(compression_);
+  const auto [lowest, highest] = yExtent(compression_);
   plots_[static_cast<int>(Chart::Compression)].y->setRange(lowest < 0.0 ? 1.1 * lowest : 0.0,
-                                                           axisTop(maxY(compression_)));
+                                                           axisTop(highest));
   for (Plot& plot : plots_) {
     if (&plot != &plots_[static_cast<int>(Chart::Accuracy)])
       plot.y->applyNiceNumbers();

@@ -59,11 +59,8 @@ ThresholdPanel::ThresholdPanel(WorkbenchSession& session, SideBySideView& views,
           [this] { setContextVisible(free_->isChecked(), unknown_->isChecked()); });
   connect(unknown_, &QCheckBox::toggled, this,
           [this] { setContextVisible(free_->isChecked(), unknown_->isChecked()); });
-  connect(&session_, &WorkbenchSession::stepChanged, this, [this] {
-    refreshHistogram();
-    refreshCounts();
-  });
-  // Every redraw (threshold, the hidden ceiling, a step) changes the count of shown cells.
+  connect(&session_, &WorkbenchSession::stepChanged, this, &ThresholdPanel::refreshHistogram);
+  // Every redraw (a step, the threshold, the hidden ceiling) changes the count of shown cells.
   connect(&views_, &SideBySideView::shown, this, &ThresholdPanel::refreshCounts);
   refreshHistogram();
   refreshCounts();
@@ -81,8 +78,7 @@ void ThresholdPanel::setRange(double p_min, double p_max) {
     max_->setValue(range.max);
   }
   histogram_->setRange(range.min, range.max);
-  views_.setThreshold(range);
-  refreshCounts();
+  views_.setThreshold(range);  // redraws, and shown() refreshes the counts
 }
 
 void ThresholdPanel::setContextVisible(bool free, bool unknown) {
