@@ -15,7 +15,7 @@
 
 #include "Commands.h"
 #include "MapInput.h"
-#include "MatcherArgs.h"
+#include "SessionArgs.h"
 #include "SessionJson.h"
 #include "TerminalProgress.h"
 #include "pvgrid/Error.h"
@@ -118,12 +118,18 @@ int runBuild(const ParsedArgs& args) {
   const PoseSource poses = odometryPoseSource(dataset);
   // --filter: the registration session estimates the poses (and builds the map) instead.
   std::unique_ptr<RegistrationSession> session;
+  if (!args.value("filter")) {
+    for (const OptionSpec& o : sessionOptionSpecs()) {
+      if (args.value(o.name))
+        throw InvalidArgument("--" + o.name + " applies only with --filter");
+    }
+  }
   if (const auto filter = args.value("filter")) {
     OccupancyOptions session_occupancy = options;
     if (!args.value("mode"))
       session_occupancy.mode = OccupancyMode::Relaxed;
     RegistrationOptions session_options = registrationOptionsOf(*filter, session_occupancy);
-    applyMatcherArgs(args, session_options.matcher);
+    applySessionArgs(args, session_options);
     session = std::make_unique<RegistrationSession>(std::make_shared<const Dataset>(dataset),
                                                     session_options);
   }
@@ -265,7 +271,7 @@ Command buildCommand() {
                 "estimate the poses by registration: rbf, brf, odometry or matching (relaxed "
                 "mode unless --mode crisp)"},
                {"json", "", "print one JSON object per stop and a final one"}};
-  for (OptionSpec& o : matcherOptionSpecs())  // with --filter
+  for (OptionSpec& o : sessionOptionSpecs())  // with --filter
     c.options.push_back(std::move(o));
   c.min_positional = 1;
   c.max_positional = 1;

@@ -17,6 +17,7 @@ add_executable(pvgrid
   RenderCommand.cpp
   RenderInput.cpp
   RenderViews.cpp
+  SessionArgs.cpp
   SimulateCommand.cpp
   TerminalProgress.cpp
 )

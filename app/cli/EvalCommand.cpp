@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "Commands.h"
-#include "MatcherArgs.h"
+#include "SessionArgs.h"
 #include "SessionJson.h"
 #include "TerminalProgress.h"
 #include "pvgrid/Error.h"
@@ -35,7 +35,7 @@ int runEval(const ParsedArgs& args) {
   std::vector<RegistrationOptions> options;
   for (const std::string& f : filters) {
     options.push_back(registrationOptionsOf(f, occupancy));  // validates every name first
-    applyMatcherArgs(args, options.back().matcher);
+    applySessionArgs(args, options.back());
   }
 
   TerminalProgress progress;
@@ -108,7 +108,7 @@ Command evalCommand() {
                {"report", "DIR", "folder to write the report into (created); required"},
                {"resolution", "R", "cell edge in metres (default 0.05)"},
                {"json", "", "print the per-stop JSON objects and a final one"}};
-  for (OptionSpec& o : matcherOptionSpecs())
+  for (OptionSpec& o : sessionOptionSpecs())
     c.options.push_back(std::move(o));
   c.min_positional = 1;
   c.max_positional = 1;

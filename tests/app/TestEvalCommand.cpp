@@ -153,6 +153,62 @@ class TestEvalCommand : public QObject {
     QVERIFY(!QFile::exists(dir + "/index.html"));
   }
 
+  void filterModelOptionsReachTheFusionAndTheReport() {
+    const QString input = sampleSubset(3);
+    const QString map =
+        QString::fromStdString(pvgrid::test::temporaryDirectory("build-filter-options")) +
+        "/map.pvg";
+    // Stop 1's y sigma: the prior's is about 4.7 mm (epsilon 0.05 of a 9.4 cm motion).
+    const auto stopOneSigmaY = [&](const QStringList& extra) {
+      QStringList args = {"build", input, "--out", map, "--filter", "rbf", "--json"};
+      args << extra;
+      const pvgrid::test::CliRun run = pvgrid::test::runPvgrid(args);
+      if (run.exit_code != 0)
+        return -1.0;
+      return pvgrid::test::jsonLines(run.out)[1]["pose_sigma"].toArray()[1].toDouble();
+    };
+    // A measurement floor of 1 m leaves the prior as it is; a floor of 0.5 mm makes the match
+    // decide (its own sigma is a fraction of a millimetre here).
+    const double prior_only = stopOneSigmaY({"--measurement-floor", "1,30"});
+    const double match = stopOneSigmaY({"--measurement-floor", "0.0005,0.01"});
+    QVERIFY2(prior_only > 0.004 && prior_only < 0.006, qPrintable(QString::number(prior_only)));
+    QVERIFY2(match > 0.0 && match < 0.001, qPrintable(QString::number(match)));
+    // A wider odometry model widens the prior (and so the posterior without a match).
+    const double wide = stopOneSigmaY(
+        {"--measurement-floor", "1,30", "--odometry-epsilon", "0.5", "--odometry-floor", "0.02,1"});
+    QVERIFY2(wide > 0.019, qPrintable(QString::number(wide)));
+
+    const QString dir =
+        QString::fromStdString(pvgrid::test::temporaryDirectory("eval-options")) + "/report";
+    const pvgrid::test::CliRun eval =
+        pvgrid::test::runPvgrid({"eval", input, "--filters", "rbf", "--report", dir,
+                                 "--match-max-range", "7.5", "--odometry-floor", "0.002,0.1"});
+    QVERIFY2(eval.exit_code == 0, qPrintable(eval.err));
+    const QString md = contents(dir + "/report.md");
+    QVERIFY2(md.contains("hits within 7.5 m"), qPrintable(md));
+    QVERIFY2(md.contains("odometry floors 0.002 m / 0.1 deg"), qPrintable(md));
+
+    for (const QStringList& bad : QList<QStringList>{
+             {"--measurement-floor", "0.001"},
+             {"--measurement-floor", "-1,2"},
+             {"--odometry-epsilon", "x"},
+             {"--match-max-range", "-3"},
+         }) {
+      QStringList args = {"build", input, "--out", map, "--filter", "rbf"};
+      args << bad;
+      const pvgrid::test::CliRun run = pvgrid::test::runPvgrid(args);
+      QVERIFY2(run.exit_code == 1, qPrintable(bad.join(' ')));
+      QCOMPARE(run.err.count('\n'), 1);
+      QVERIFY2(run.err.startsWith("pvgrid: error: --"), qPrintable(run.err));
+    }
+    // Without --filter there is no session to apply them to.
+    const pvgrid::test::CliRun ignored =
+        pvgrid::test::runPvgrid({"build", input, "--out", map, "--odometry-epsilon", "0.1"});
+    QCOMPARE(ignored.exit_code, 1);
+    QVERIFY2(ignored.err.contains("--odometry-epsilon applies only with --filter"),
+             qPrintable(ignored.err));
+  }
+
   void evalRejectsAnUnknownFilter() {
     const pvgrid::test::CliRun run = pvgrid::test::runPvgrid(
         {"eval", sampleSubset(3), "--filters", "rbf,kalman", "--report", "/tmp/unused"});

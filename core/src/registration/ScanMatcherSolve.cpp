@@ -21,6 +21,8 @@ using Vector6 = Eigen::Matrix<double, 6, 1>;
 constexpr double kExtrapolationCosine = 0.9;
 /// The extrapolated rest of a series is at most this many steps.
 constexpr double kMaxExtrapolation = 4.0;
+/// Longest cycle of transforms the iteration is checked for (in iterations).
+constexpr int kMaxCycle = 4;
 
 /// The normal equations of one iteration (H delta = -g), summed over correspondences.
 struct Normal {
@@ -120,6 +122,16 @@ Normal normalEquations(const PreparedCloud& source, const PreparedCloud& target,
   return total;
 }
 
+/// True when `a` and `b` differ by less than the options' epsilons.
+bool sameTransform(const Eigen::Matrix4d& a, const Eigen::Matrix4d& b,
+                   const ScanMatcherOptions& options) {
+  const Eigen::Matrix3d turn = a.topLeftCorner<3, 3>() * b.topLeftCorner<3, 3>().transpose();
+  const double angle = Eigen::AngleAxisd(turn).angle();
+  return (a.topRightCorner<3, 1>() - b.topRightCorner<3, 1>()).norm() <
+             options.transformation_epsilon &&
+         angle < options.rotation_epsilon;
+}
+
 /// The transform exp(delta) of a step delta = (v, w) (rotation vector w, translation v).
 Eigen::Matrix4d stepOf(const Vector6& delta) {
   Eigen::Matrix4d step = Eigen::Matrix4d::Identity();
@@ -145,6 +157,9 @@ Alignment solveAlignment(PreparedCloud& source, PreparedCloud& target, const Eig
   Eigen::Matrix4d transform = guess;
   std::vector<int> nearest;
   Vector6 previous = Vector6::Zero();
+  // The transforms the last kMaxCycle iterations ended with (recent[i % kMaxCycle] after
+  // iteration i).
+  Eigen::Matrix4d recent[kMaxCycle];
   while (out.iterations < options.max_iterations) {
     correspondences(source, target, transform, max_squared, threads, nearest);
     if (options.method != MatchMethod::PointToPoint)
@@ -181,6 +196,19 @@ Alignment solveAlignment(PreparedCloud& source, PreparedCloud& target, const Eig
     } else {
       previous = delta;
     }
+    // Nearest-neighbour correspondences can flip between two (or a few) sets, each step undoing
+    // the one before: the iteration has then come back to a transform it had 2..kMaxCycle
+    // iterations ago and steps the same cycle until max_iterations. It is as converged as it
+    // gets (the 3DTK scans' stop 1 cycles between two transforms 33 um apart).
+    for (int lag = 2; lag <= kMaxCycle && lag <= out.iterations - 1; ++lag) {
+      if (sameTransform(transform, recent[(out.iterations - lag) % kMaxCycle], options)) {
+        out.converged = true;
+        break;
+      }
+    }
+    if (out.converged)
+      break;
+    recent[out.iterations % kMaxCycle] = transform;
   }
   out.transform = transform;
   out.converged = out.converged && transform.allFinite();

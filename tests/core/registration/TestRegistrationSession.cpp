@@ -149,15 +149,14 @@ class TestRegistrationSession : public QObject {
         rbf.translation_m * 1e3, rbf.rotation_deg, brf.translation_m * 1e3, brf.rotation_deg,
         odo.translation_m * 1e3, odo.rotation_deg);
     // rbf gains where the odometry is better than the match (z, roll, pitch: the simulator's
-    // noise there is 0.1 mm / 0.006 deg per stop): its rotation error is below brf's. In x, y and
-    // yaw the match is 10-100 times better than the odometry, so both filters follow the match
-    // and their translation errors tie: measured rbf 0.46-0.47 mm, brf 0.46-0.48 mm, the order
-    // flipping with small changes of the matcher (docs/registration.md). "Below brf" in
-    // translation is therefore not asserted, only "not worse than brf by more than 10 %".
-    QVERIFY2(rbf.translation_m < 1.1 * brf.translation_m,
-             qPrintable(QString("rbf %1 mm, brf %2 mm")
-                            .arg(rbf.translation_m * 1e3)
-                            .arg(brf.translation_m * 1e3)));
+    // noise there is 0.1 mm / 0.006 deg per stop). In x, y and yaw the match is 10-100 times
+    // better than the odometry, so both filters follow the match there and the translation
+    // margin is small: rbf 0.46 mm against brf 0.49 mm (18 December 2026; before the matcher
+    // took cycling correspondences as converged, 0.46-0.47 against 0.46-0.48 mm, the order
+    // flipping with small matcher changes; docs/registration.md).
+    QVERIFY2(rbf.translation_m < brf.translation_m, qPrintable(QString("rbf %1 mm, brf %2 mm")
+                                                                   .arg(rbf.translation_m * 1e3)
+                                                                   .arg(brf.translation_m * 1e3)));
     QVERIFY(rbf.rotation_deg < brf.rotation_deg);
     QVERIFY(rbf.translation_m < 0.02);
     QVERIFY(rbf.rotation_deg < 0.5);

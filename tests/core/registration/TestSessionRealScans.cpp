@@ -77,6 +77,23 @@ std::size_t occupiedCellsAt(const Dataset& d, const std::vector<Pose>& poses) {
   return grid.counts().occupied;
 }
 
+/// Occupied cells at 5 cm with the session's poses and with the .frames poses.
+struct Sharpness {
+  std::size_t with_ours = 0;
+  std::size_t with_frames = 0;
+};
+
+Sharpness sharpnessAgainstFrames(const RegistrationSession& s) {
+  const Dataset& d = s.dataset();
+  std::vector<Pose> frames;
+  std::vector<Pose> ours;
+  for (int k = 0; k < s.stepCount(); ++k) {
+    frames.push_back(*d.stops[static_cast<std::size_t>(k)].reference);
+    ours.push_back(s.poseOf(k));
+  }
+  return {occupiedCellsAt(d, ours), occupiedCellsAt(d, frames)};
+}
+
 }  // namespace
 
 class TestSessionRealScans : public QObject {
@@ -106,6 +123,28 @@ class TestSessionRealScans : public QObject {
     }
   }
 
+  void defaultOptionsAcceptEveryMatchWithinTheFramesTargets() {
+    // What `pvgrid build --filter rbf` and the workbench run: GICP, the default schedule.
+    RegistrationOptions options;
+    options.compute_gradient = false;
+    RegistrationSession s(realScans(), options);
+    s.runAll();
+    for (int k = 1; k < s.stepCount(); ++k) {
+      const StepRecord& r = s.record(k);
+      qInfo("scan %d (defaults): %.1f mm / %.3f deg from .frames, %d iterations in %d stages", k,
+            r.reference_error->translation_m * 1e3, r.reference_error->rotation_deg,
+            r.match.iterations, r.match.stages);
+      // Stop 1's correspondences flip between two sets at the end; that is convergence.
+      QVERIFY2(r.match.accepted, r.match.reason.c_str());
+      QVERIFY(r.reference_error->translation_m < 0.05);
+      QVERIFY(r.reference_error->rotation_deg < 1.5);
+    }
+    const Sharpness n = sharpnessAgainstFrames(s);
+    qInfo("occupied cells at 5 cm (defaults): %zu with our poses, %zu with .frames (%+.2f %%)",
+          n.with_ours, n.with_frames, 100.0 * (double(n.with_ours) / double(n.with_frames) - 1.0));
+    QVERIFY(double(n.with_ours) <= 1.01 * double(n.with_frames));
+  }
+
   void perturbedOdometryConvergesToTheSamePoses() {
     const RegistrationSession& s = registered();
     RegistrationSession p(perturbed(s.dataset()), realScanOptions());
@@ -124,21 +163,13 @@ class TestSessionRealScans : public QObject {
 
   void mapIsAtLeastAsSharpAsTheFramesMap() {
     const RegistrationSession& s = registered();
-    const Dataset& d = s.dataset();
-    std::vector<Pose> frames;
-    std::vector<Pose> ours;
-    for (int k = 0; k < s.stepCount(); ++k) {
-      frames.push_back(*d.stops[static_cast<std::size_t>(k)].reference);
-      ours.push_back(s.poseOf(k));
-    }
-    const std::size_t with_frames = occupiedCellsAt(d, frames);
-    const std::size_t with_ours = occupiedCellsAt(d, ours);
+    const Sharpness n = sharpnessAgainstFrames(s);
     qInfo(
         "occupied cells at 5 cm: %zu with our poses, %zu with .frames (%+.2f %%), %zu in the "
         "session's map (posterior sigma)",
-        with_ours, with_frames, 100.0 * (double(with_ours) / double(with_frames) - 1.0),
+        n.with_ours, n.with_frames, 100.0 * (double(n.with_ours) / double(n.with_frames) - 1.0),
         s.currentMap().counts().occupied);
-    QVERIFY(double(with_ours) <= 1.01 * double(with_frames));
+    QVERIFY(double(n.with_ours) <= 1.01 * double(n.with_frames));
   }
 };
 

@@ -56,9 +56,12 @@ struct RegistrationOptions {
   MatchTarget target = MatchTarget::RegisteredClouds;
   /// RegisteredClouds: each registered stop's hits are kept downsampled to this leaf (metres).
   double target_leaf_size = 0.02;
-  /// Hits farther than this from the sensor are not matched (metres; 0 = all); far, sparse
-  /// regions weigh too much after downsampling.
-  double match_max_range = 0.0;
+  /// Hits farther than this from the sensor are not matched (metres; 0 = all). Far regions are
+  /// sparse and noisy (beam spacing and range noise grow with the range), yet after the voxel
+  /// downsampling each of their points weighs as much as a near one: on the 3DTK scans, matching
+  /// every hit puts stop 1 58 mm / 1.42 deg from the .frames pose, 15 m 35 mm / 0.76 deg
+  /// (docs/registration.md). Rooms are far smaller, so indoors this cuts nothing.
+  double match_max_range = 15.0;
   /// Options of the grid (resolution, mode; relaxed by default). occupancy.sigma_pose (0 by
   /// default) is a fixed extra uncertainty of every sweep; see pose_sigma_of_map.
   OccupancyOptions occupancy = defaultOccupancy();

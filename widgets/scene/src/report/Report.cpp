@@ -98,6 +98,10 @@ std::string optionsText(const RegistrationOptions& o) {
   for (const MatchStage& s : o.schedule)
     out << " [leaf " << s.voxel_leaf_size << " m, max distance " << s.max_correspondence_distance
         << " m, " << s.max_iterations << " it]";
+  if (o.match_max_range > 0.0)
+    out << ", hits within " << o.match_max_range << " m";
+  else
+    out << ", every hit";
   out << "; epsilon " << o.filter_options.odometry_epsilon << ", odometry floors "
       << o.filter_options.odometry_floor_translation << " m / "
       << radToDeg(o.filter_options.odometry_floor_rotation) << " deg, measurement floors "
