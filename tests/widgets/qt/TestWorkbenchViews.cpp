@@ -93,6 +93,33 @@ class TestWorkbenchViews : public QObject {
     QCOMPARE(views_->cloudView().pointCount(), reference_.stopCloud(1).hitCount());
   }
 
+  void everyStopsCloudSharesOneHeightScale() {
+    // The scale spans the occupied cells of the last map (floor to ceiling of the room), so a
+    // height has the same colour at every step.
+    const SceneSpec first = views_->cloudScene(0);
+    const SceneSpec last = views_->cloudScene(session_->stepCount() - 1);
+    QCOMPARE(first.clouds.size(), std::size_t(1));
+    QVERIFY(first.clouds.front().color_range.has_value());
+    QVERIFY(first.clouds.front().color_range == last.clouds.front().color_range);
+    const auto [lo, hi] = *first.clouds.front().color_range;
+    const VoxelGrid& map = *session_->mapAfter(session_->stepCount() - 1);
+    double z_min = 1e9;
+    double z_max = -1e9;
+    map.forEachCell([&](const VoxelKey& key, float l) {
+      if (l > 0.0f) {
+        z_min = std::min(z_min, map.centerOf(key).z());
+        z_max = std::max(z_max, map.centerOf(key).z());
+      }
+    });
+    QCOMPARE(lo, z_min - 0.5 * map.resolution());
+    QCOMPARE(hi, z_max + 0.5 * map.resolution());
+    QVERIFY(lo < 0.1 && hi > 2.4);  // the room: 0 to 2.6 m
+    // Hiding the ceiling cuts the scale there.
+    views_->setMaxHeight(2.0);
+    QCOMPARE(views_->cloudScene(0).clouds.front().color_range->second, 2.0);
+    views_->setMaxHeight(std::nullopt);
+  }
+
   void mapViewShowsTheOccupiedCellsOfTheMapAfterTheStep() {
     session_->setCurrentStep(3);
     const VoxelGrid& map = *session_->mapAfter(3);

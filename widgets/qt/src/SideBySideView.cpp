@@ -1,5 +1,8 @@
 #include "pvgrid/widgets/SideBySideView.h"
 
+#include <algorithm>
+#include <limits>
+
 #include <QHBoxLayout>
 #include <QSplitter>
 
@@ -94,10 +97,37 @@ SceneSpec SideBySideView::cloudScene(int step) const {
   }
   layer.max_z = max_z_;
   layer.color_by = ColorBy::Height;
+  layer.color_range = heightRange();
   layer.name = "height";
   spec.clouds.push_back(layer);
   spec.title = "stop " + std::to_string(step) + ": raw cloud";
   return spec;
+}
+
+std::optional<std::pair<double, double>> SideBySideView::heightRange() const {
+  const int last = session_.completedSteps() - 1;
+  const std::shared_ptr<const VoxelGrid> map = last >= 0 ? session_.mapAfter(last) : nullptr;
+  if (map != height_.map) {
+    height_ = {map, std::nullopt};
+    if (map) {
+      double lo = std::numeric_limits<double>::infinity();
+      double hi = -lo;
+      map->forEachCell([&](const VoxelKey& key, float log_odds) {
+        if (log_odds > 0.0f) {
+          const double z = map->centerOf(key).z();
+          lo = std::min(lo, z);
+          hi = std::max(hi, z);
+        }
+      });
+      const double half = 0.5 * map->resolution();
+      if (lo <= hi)
+        height_.z = std::make_pair(lo - half, hi + half);
+    }
+  }
+  std::optional<std::pair<double, double>> z = height_.z;
+  if (z && max_z_)
+    z->second = std::max(z->first, std::min(z->second, *max_z_));
+  return z;
 }
 
 SceneSpec SideBySideView::mapScene(int step) const {

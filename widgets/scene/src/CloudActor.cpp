@@ -98,6 +98,9 @@ CloudActor buildCloudActor(const CloudLayer& layer) {
   if (layer.color_by == ColorBy::Stop) {
     lo = 0.0;
     coloring.categories = static_cast<int>(hi) + 1;
+  } else if (layer.color_range) {
+    lo = layer.color_range->first;
+    hi = layer.color_range->second;
   }
   coloring.min = lo;
   coloring.max = hi > lo ? hi : lo + 1.0;

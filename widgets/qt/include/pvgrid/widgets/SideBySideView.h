@@ -6,6 +6,7 @@
 #include <QWidget>
 
 #include <optional>
+#include <utility>
 
 #include "pvgrid/scene/SceneSpec.h"
 
@@ -76,6 +77,13 @@ class SideBySideView : public QWidget {
     ProbabilityRange range;
     std::optional<double> max_z;
   } counted_;
+  /// The height range of the cloud colours: the occupied cells' z range of the map after the
+  /// last completed step (every stop's cloud then shares one scale), computed once per map.
+  std::optional<std::pair<double, double>> heightRange() const;
+  mutable struct HeightRange {
+    std::shared_ptr<const VoxelGrid> map;
+    std::optional<std::pair<double, double>> z;
+  } height_;
 };
 
 }  // namespace pvgrid::widgets

@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -60,6 +61,9 @@ struct CloudLayer {
   std::string name = "cloud";
   /// Points with z above this are not drawn (metres; e.g. a room's ceiling); none = all.
   std::optional<double> max_z;
+  /// The scalar range the colour map spans (values outside take its end colours), so that
+  /// clouds of several stops share one scale; none = this cloud's own minimum to maximum.
+  std::optional<std::pair<double, double>> color_range;
 };
 
 /// A camera direction of its own (instead of a preset), e.g. looking at a slice along its normal.
