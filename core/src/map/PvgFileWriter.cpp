@@ -1,7 +1,10 @@
 /// \file PvgFileWriter.cpp
-/// saveMap: streams the header, the observed blocks and the CRC-32 into writeFileAtomically.
+/// saveMap: streams the header, the observed blocks (in key order) and the CRC-32 into
+/// writeFileAtomically.
 
+#include <algorithm>
 #include <ostream>
+#include <tuple>
 #include <vector>
 
 #include "PvgFileFormat.h"
@@ -80,26 +83,39 @@ void writeBlock(const Block& block, ChecksummedWriter& out) {
   out.write(values, 4 * static_cast<std::size_t>(n));
 }
 
+/// The blocks with observed cells in increasing key order (x, then y, then z): the grid's
+/// allocation order depends on the thread count and the CPU's ray casting path, the file does
+/// not, so one map gives one file.
+std::vector<const Block*> blocksInKeyOrder(const VoxelGrid& grid) {
+  std::vector<const Block*> order;
+  order.reserve(grid.blocks().size());
+  for (const Block& block : grid.blocks()) {
+    if (block.observedCount() > 0)
+      order.push_back(&block);
+  }
+  std::sort(order.begin(), order.end(), [](const Block* a, const Block* b) {
+    const BlockKey& p = a->key();
+    const BlockKey& q = b->key();
+    return std::tie(p.x, p.y, p.z) < std::tie(q.x, q.y, q.z);
+  });
+  return order;
+}
+
 }  // namespace
 
 void saveMap(const VoxelGrid& grid, const std::string& path) {
-  std::uint64_t blocks = 0;
+  const std::vector<const Block*> order = blocksInKeyOrder(grid);
+  const std::uint64_t blocks = order.size();
   std::uint64_t bytes = detail::kPvgHeaderBytes + detail::kPvgChecksumBytes;
-  for (const Block& block : grid.blocks()) {
-    if (block.observedCount() == 0)
-      continue;
-    ++blocks;
-    bytes += detail::kPvgBlockFixedBytes + 4 * static_cast<std::uint64_t>(block.observedCount());
-  }
+  for (const Block* block : order)
+    bytes += detail::kPvgBlockFixedBytes + 4 * static_cast<std::uint64_t>(block->observedCount());
   writeFileAtomically(
       path,
       [&](std::ostream& stream) {
         ChecksummedWriter out(stream);
         writeHeader(grid, blocks, bytes, out);
-        for (const Block& block : grid.blocks()) {
-          if (block.observedCount() > 0)
-            writeBlock(block, out);
-        }
+        for (const Block* block : order)
+          writeBlock(*block, out);
         unsigned char crc[detail::kPvgChecksumBytes];
         detail::putU32(crc, out.crc());
         out.flush();

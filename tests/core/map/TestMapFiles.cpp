@@ -3,6 +3,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <csignal>
 #include <cstring>
 #include <filesystem>
@@ -10,6 +11,7 @@
 #include <random>
 #include <set>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #ifdef PVGRID_HAVE_OCTOMAP
@@ -58,6 +60,20 @@ VoxelGrid syntheticGrid(const OccupancyOptions& options = {}) {
   return grid;
 }
 
+/// The grid's blocks with observed cells in the documented file order: increasing key, x first.
+std::vector<const Block*> blocksInKeyOrder(const VoxelGrid& grid) {
+  std::vector<const Block*> order;
+  for (const Block& block : grid.blocks()) {
+    if (block.observedCount() > 0)
+      order.push_back(&block);
+  }
+  std::sort(order.begin(), order.end(), [](const Block* a, const Block* b) {
+    return std::make_tuple(a->key().x, a->key().y, a->key().z) <
+           std::make_tuple(b->key().x, b->key().y, b->key().z);
+  });
+  return order;
+}
+
 /// Empty when equal, else the first difference.
 std::string gridDifference(const VoxelGrid& a, const VoxelGrid& b) {
   const OccupancyOptions& x = a.options();
@@ -75,9 +91,10 @@ std::string gridDifference(const VoxelGrid& a, const VoxelGrid& b) {
     return "block counts differ";
   for (std::size_t i = 0; i < a.blocks().size(); ++i) {
     const Block& p = a.blocks()[i];
-    const Block& q = b.blocks()[i];  // same allocation order
-    if (p.key() != q.key())
-      return "block " + std::to_string(i) + " has another key";
+    const Block* found = b.findBlock(p.key());  // a file holds the blocks in key order
+    if (found == nullptr)
+      return "block " + std::to_string(i) + " is missing";
+    const Block& q = *found;
     if (std::memcmp(p.observed().words, q.observed().words, sizeof p.observed().words) != 0)
       return "block " + std::to_string(i) + " has another observed mask";
     float pv[kBlockCells];
@@ -246,12 +263,47 @@ class TestMapFiles : public QObject {
     for (const Block& block : grid.blocks())
       expected += 76 + 4 * std::uint64_t(block.observedCount());
     QCOMPARE(std::uint64_t(b.size()), expected);
+    // The blocks follow in increasing key order (x, then y, then z).
+    std::size_t at = 136;
+    for (const Block* block : blocksInKeyOrder(grid)) {
+      std::int32_t key[3];
+      std::memcpy(key, &b[at], 12);
+      QCOMPARE(key[0], block->key().x);
+      QCOMPARE(key[1], block->key().y);
+      QCOMPARE(key[2], block->key().z);
+      at += 76 + 4 * std::size_t(block->observedCount());
+    }
     std::uint32_t stored = 0;
     for (int i = 0; i < 4; ++i)
       stored |= std::uint32_t(b[b.size() - 4 + i]) << (8 * i);
     QCOMPARE(stored, crc32Of(b.data(), b.size() - 4));
     QCOMPARE(crc32Of(reinterpret_cast<const unsigned char*>("123456789"), 9), 0xCBF43926u);
   }
+  void oneMapGivesOneFileWhateverTheThreadCount() {
+    // Threads create blocks in an order of their own (so does the scalar ray casting against
+    // the four-lane one); the file does not depend on it.
+    const std::string scan = test::realDataPath("3dtk-nodding-laser/scan000.3d");
+    if (scan.empty() || !fs::exists(scan))
+      QSKIP("real data not available");
+    const Cloud cloud = readThreeDtkScan(scan, threeDtkSensor());
+    std::vector<Bytes> files;
+    std::vector<BlockKey> first_blocks;
+    for (const int threads : {1, 2}) {
+      OccupancyOptions options;
+      options.threads = threads;
+      VoxelGrid grid(options);
+      grid.integrate(cloud, 0);
+      first_blocks.push_back(grid.blocks().front().key());
+      const std::string path = tempDir("pvg-threads") + "/map" + std::to_string(threads) + ".pvg";
+      saveMap(grid, path);
+      files.push_back(readBytes(path));
+    }
+    qInfo("first allocated block: (%d, %d, %d) with 1 thread, (%d, %d, %d) with 2",
+          first_blocks[0].x, first_blocks[0].y, first_blocks[0].z, first_blocks[1].x,
+          first_blocks[1].y, first_blocks[1].z);
+    QVERIFY(files[0] == files[1]);
+  }
+
   void pvgRoundTripOfRealScanIsBitExact() {
     const std::string scan = test::realDataPath("3dtk-nodding-laser/scan000.3d");
     if (scan.empty() || !fs::exists(scan))
@@ -308,15 +360,24 @@ class TestMapFiles : public QObject {
     const VoxelGrid grid = syntheticGrid();
     saveMap(grid, dir + "/map.pvg");
     Bytes b = readBytes(dir + "/map.pvg");
-    // Cut inside the values of block 2: header + block 1 + block 2's fixed part + 3 values.
-    const std::size_t block1 = 76 + 4 * std::size_t(grid.blocks()[0].observedCount());
-    const std::size_t cut = 136 + block1 + 76 + 12;
-    const std::size_t missing = 4 * std::size_t(grid.blocks()[1].observedCount()) - 12;
+    // Cut inside the values of a block after the first one holding at least 4 values: the
+    // blocks before it + its fixed part + 3 values.
+    const std::vector<const Block*> in_file = blocksInKeyOrder(grid);
+    std::size_t index = 1;
+    std::size_t at = 136 + 76 + 4 * std::size_t(in_file[0]->observedCount());
+    while (in_file[index]->observedCount() < 4) {
+      at += 76 + 4 * std::size_t(in_file[index]->observedCount());
+      ++index;
+    }
+    const std::size_t cut = at + 76 + 12;
+    const std::size_t missing = 4 * std::size_t(in_file[index]->observedCount()) - 12;
     b.resize(cut);
     writeBytes(dir + "/cut.pvg", b);
     const QString message = loadError(dir + "/cut.pvg");
-    const QString expected =
-        QString("expected %1 more bytes of block 2 of %2").arg(missing).arg(grid.blockCount());
+    const QString expected = QString("expected %1 more bytes of block %2 of %3")
+                                 .arg(missing)
+                                 .arg(index + 1)
+                                 .arg(grid.blockCount());
     QVERIFY2(message.contains(expected), qPrintable(message));
     QVERIFY2(message.contains(QString("truncated at byte %1").arg(cut)), qPrintable(message));
     b.resize(100);
