@@ -12,6 +12,7 @@
 #include <memory>
 
 #include "TestData.h"
+#include "pvgrid/Units.h"
 #include "pvgrid/io/DatasetReader.h"
 #include "pvgrid/map/VoxelGrid.h"
 #include "pvgrid/registration/RegistrationSession.h"
@@ -223,6 +224,31 @@ class TestWorkbenchViews : public QObject {
     o.matcher.method = MatchMethod::PointToPoint;
     panel.setOptions(o);
     QCOMPARE(method->currentText(), QString("point-to-point"));
+  }
+
+  void registrationPanelSetsTheFloorsAndTheMatchRange() {
+    // As pvgrid build --odometry-floor, --measurement-floor and --match-max-range.
+    RegistrationPanel panel(*session_);
+    const RegistrationOptions defaults;
+    const RegistrationOptions shown = panel.options();
+    QCOMPARE(shown.filter_options.measurement_floor_translation,
+             defaults.filter_options.measurement_floor_translation);
+    QVERIFY(std::abs(shown.filter_options.odometry_floor_rotation -
+                     defaults.filter_options.odometry_floor_rotation) < 1e-9);
+    QCOMPARE(shown.match_max_range, defaults.match_max_range);
+    RegistrationOptions o = shown;
+    o.filter_options.odometry_floor_translation = 0.0001;
+    o.filter_options.odometry_floor_rotation = degToRad(0.0057);
+    o.filter_options.measurement_floor_translation = 0.0003;
+    o.filter_options.measurement_floor_rotation = degToRad(0.002);
+    o.match_max_range = 7.5;
+    panel.setOptions(o);
+    const RegistrationOptions back = panel.options();
+    QCOMPARE(back.filter_options.odometry_floor_translation, 0.0001);
+    QVERIFY(std::abs(back.filter_options.odometry_floor_rotation - degToRad(0.0057)) < 1e-12);
+    QCOMPARE(back.filter_options.measurement_floor_translation, 0.0003);
+    QVERIFY(std::abs(back.filter_options.measurement_floor_rotation - degToRad(0.002)) < 1e-12);
+    QCOMPARE(back.match_max_range, 7.5);
   }
 
   void rerunFromAStepReplacesTheLaterSteps() {

@@ -12,6 +12,7 @@
 #include <initializer_list>
 
 #include "ValueBoxes.h"
+#include "pvgrid/Units.h"
 #include "pvgrid/map/VoxelGrid.h"
 #include "pvgrid/pose/PoseFilter.h"
 #include "pvgrid/registration/ScanMatcher.h"
@@ -34,8 +35,8 @@ RegistrationPanel::RegistrationPanel(WorkbenchSession& session, QWidget* parent)
        {MatchMethod::Gicp, MatchMethod::PointToPlane, MatchMethod::PointToPoint})
     method_->addItem(matchMethodName(m));
   method_->setToolTip(
-      tr("scan matching cost (pvgrid build --method): gicp; point-to-plane, which real outdoor "
-         "scans such as the 3DTK ones need (docs/registration.md); point-to-point"));
+      tr("scan matching cost (pvgrid build --method): gicp (generalized ICP); point-to-plane; "
+         "point-to-point"));
   resolution_ = valueBox(this, 0.01, 1.0, 3, 0.01, tr("cell edge length, metres"));
   hit_ = valueBox(this, 0.501, 0.999, 3, 0.01, tr("probability of a hit"));
   miss_ = valueBox(this, 0.001, 0.499, 3, 0.01, tr("probability of a miss"));
@@ -43,6 +44,26 @@ RegistrationPanel::RegistrationPanel(WorkbenchSession& session, QWidget* parent)
   clamp_max_ = valueBox(this, 0.501, 0.999, 4, 0.01, tr("upper clamping bound"));
   tau_ = valueBox(this, 0.05, 20.0, 2, 0.1, tr("relaxation tau of p = 1 / (1 + exp(-L / tau))"));
   epsilon_ = valueBox(this, 0.0, 1.0, 3, 0.01, tr("odometry error coefficient epsilon"));
+  odometry_floor_m_ =
+      valueBox(this, 0.0, 1.0, 4, 0.001, tr("smallest odometry sigma of x, y, z (metres)"));
+  odometry_floor_deg_ =
+      valueBox(this, 0.0, 30.0, 4, 0.01, tr("smallest odometry sigma of the rotations (degrees)"));
+  measurement_floor_m_ = valueBox(
+      this, 0.0, 1.0, 4, 0.001,
+      tr("added in quadrature to the matcher's x, y, z sigmas (metres); calibrate per sensor"));
+  measurement_floor_deg_ =
+      valueBox(this, 0.0, 30.0, 4, 0.01,
+               tr("added in quadrature to the matcher's rotation sigmas (degrees)"));
+  match_range_ = valueBox(this, 0.0, 1000.0, 1, 1.0,
+                          tr("match only hits within this range of the sensor (metres; 0: all)"));
+  const auto pair = [this](QDoubleSpinBox* metres, QDoubleSpinBox* degrees) {
+    auto* row = new QHBoxLayout;
+    row->addWidget(metres);
+    row->addWidget(new QLabel(tr("m"), this));
+    row->addWidget(degrees);
+    row->addWidget(new QLabel(tr("deg"), this));
+    return row;
+  };
   form->addRow(tr("filter"), filter_);
   form->addRow(tr("mode"), mode_);
   form->addRow(tr("matching"), method_);
@@ -53,6 +74,9 @@ RegistrationPanel::RegistrationPanel(WorkbenchSession& session, QWidget* parent)
   form->addRow(tr("clamp max"), clamp_max_);
   form->addRow(tr("tau"), tau_);
   form->addRow(tr("epsilon"), epsilon_);
+  form->addRow(tr("odometry floor"), pair(odometry_floor_m_, odometry_floor_deg_));
+  form->addRow(tr("meas. floor"), pair(measurement_floor_m_, measurement_floor_deg_));
+  form->addRow(tr("match range (m)"), match_range_);
   auto* buttons = new QHBoxLayout;
   rerun_ = new QPushButton(tr("Re-run from this step"), this);
   cancel_ = new QPushButton(tr("Cancel"), this);
@@ -95,6 +119,11 @@ RegistrationOptions RegistrationPanel::options() const {
   options.occupancy.clamp_max = clamp_max_->value();
   options.occupancy.tau = tau_->value();
   options.filter_options.odometry_epsilon = epsilon_->value();
+  options.filter_options.odometry_floor_translation = odometry_floor_m_->value();
+  options.filter_options.odometry_floor_rotation = degToRad(odometry_floor_deg_->value());
+  options.filter_options.measurement_floor_translation = measurement_floor_m_->value();
+  options.filter_options.measurement_floor_rotation = degToRad(measurement_floor_deg_->value());
+  options.match_max_range = match_range_->value();
   options.matcher.method = parseMatchMethod(method_->currentText().toStdString());
   return options;
 }
@@ -109,6 +138,11 @@ void RegistrationPanel::setOptions(const RegistrationOptions& options) {
   clamp_max_->setValue(options.occupancy.clamp_max);
   tau_->setValue(options.occupancy.tau);
   epsilon_->setValue(options.filter_options.odometry_epsilon);
+  odometry_floor_m_->setValue(options.filter_options.odometry_floor_translation);
+  odometry_floor_deg_->setValue(radToDeg(options.filter_options.odometry_floor_rotation));
+  measurement_floor_m_->setValue(options.filter_options.measurement_floor_translation);
+  measurement_floor_deg_->setValue(radToDeg(options.filter_options.measurement_floor_rotation));
+  match_range_->setValue(options.match_max_range);
   method_->setCurrentText(matchMethodName(options.matcher.method));
 }
 
@@ -155,9 +189,10 @@ void RegistrationPanel::refreshState() {
     clamp_max_->setValue(o.clamp_max);
     tau_->setValue(o.tau);
   }
-  for (QWidget* field :
-       std::initializer_list<QWidget*>{filter_, mode_, method_, resolution_, hit_, miss_,
-                                       clamp_min_, clamp_max_, tau_, epsilon_})
+  for (QWidget* field : std::initializer_list<QWidget*>{
+           filter_, mode_, method_, resolution_, hit_, miss_, clamp_min_, clamp_max_, tau_,
+           epsilon_, odometry_floor_m_, odometry_floor_deg_, measurement_floor_m_,
+           measurement_floor_deg_, match_range_})
     field->setEnabled(!map_only);
   if (showing_map_ && !map_only)
     setOptions(session_.registrationOptions());  // a dataset again: the session's options

@@ -47,6 +47,13 @@ class RegistrationPanel : public QWidget {
   QDoubleSpinBox* clamp_max_ = nullptr;
   QDoubleSpinBox* tau_ = nullptr;
   QDoubleSpinBox* epsilon_ = nullptr;
+  /// Odometry and measurement floors: metres and degrees.
+  QDoubleSpinBox* odometry_floor_m_ = nullptr;
+  QDoubleSpinBox* odometry_floor_deg_ = nullptr;
+  QDoubleSpinBox* measurement_floor_m_ = nullptr;
+  QDoubleSpinBox* measurement_floor_deg_ = nullptr;
+  /// match_max_range, metres (0 = every hit).
+  QDoubleSpinBox* match_range_ = nullptr;
   QPushButton* rerun_ = nullptr;
   QPushButton* cancel_ = nullptr;
   QProgressBar* progress_ = nullptr;
