@@ -27,12 +27,12 @@ std::shared_ptr<const Dataset> realScans() {
   return dataset;
 }
 
-/// The options the real-scan tests use: the defaults, point-to-plane, a 3 cm final leaf.
+/// The options the real-scan tests use: the defaults (GICP, the default schedule, hits within
+/// 15 m) with odometry floors wide enough for the perturbation test (`pvgrid build --filter rbf
+/// --odometry-floor 0.1,3`). Until 18 December 2026 they also needed point-to-plane, a 3 cm
+/// last stage and the 15 m cut.
 RegistrationOptions realScanOptions() {
   RegistrationOptions o;
-  o.matcher.method = MatchMethod::PointToPlane;
-  o.schedule = {{0.25, 1.5, 40, 0}, {0.10, 0.5, 40, 10000}, {0.03, 0.15, 60, 30000}};
-  o.match_max_range = 15.0;
   o.compute_gradient = false;
   // The odometry model admits the perturbation (20 cm, 5 degrees): a prior that claims a few
   // millimetres would be trusted over the match, by design of the Bayesian fusion.
