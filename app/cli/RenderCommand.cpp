@@ -15,6 +15,7 @@
 #include "MapInput.h"
 #include "RenderInput.h"
 #include "RenderViews.h"
+#include "SessionArgs.h"
 #include "SessionJson.h"
 #include "TerminalProgress.h"
 #include "pvgrid/Error.h"
@@ -99,7 +100,7 @@ int runRender(const ParsedArgs& args) {
     parseImageSize(*size, render.width, render.height);
   if (const auto bg = args.value("background"))
     render.background = parseBackground(*bg);
-  const ViewOptions options = parseViewOptions(args);
+  ViewOptions options = parseViewOptions(args);
   StepSource source;
   source.occupancy.resolution = args.number("resolution").value_or(0.05);
   source.filter = args.value("filter");
@@ -107,8 +108,15 @@ int runRender(const ParsedArgs& args) {
   // uncertainty, as the workbench and `pvgrid build --filter` build it.
   source.occupancy.mode = source.filter ? OccupancyMode::Relaxed : OccupancyMode::Crisp;
   source.occupancy.validate();
-  if (source.filter)
-    (void)registrationOptionsOf(*source.filter, source.occupancy);  // a wrong name fails now
+  if (source.filter) {
+    source.session = registrationOptionsOf(*source.filter, source.occupancy);  // names fail now
+    applySessionArgs(args, source.session);
+  } else {
+    for (const OptionSpec& o : sessionOptionSpecs()) {
+      if (args.value(o.name))
+        throw InvalidArgument("--" + o.name + " applies only with --filter");
+    }
+  }
   const auto stop = args.integer("stop");
 
   TerminalProgress progress;
@@ -172,6 +180,12 @@ int runRender(const ParsedArgs& args) {
   StepState state;
 
   if (steps) {
+    // Clouds coloured by height share one scale over the images.
+    bool cloud_view = side_by_side;
+    for (const ViewInfo& v : views)
+      cloud_view = cloud_view || std::string(v.name) == "cloud";
+    if (cloud_view)
+      options.height_range = stopsHeightRange(dataset, options.clip_z);
     std::error_code ec;
     std::filesystem::create_directories(*out, ec);
     if (!std::filesystem::is_directory(*out))
@@ -260,6 +274,8 @@ Command renderCommand() {
                {"size", "WxH", "image size in pixels (default 1280x720)"},
                {"background", "B", "white (default) or dark"},
                {"point-size", "PX", "point size in pixels (default 2)"}};
+  for (OptionSpec& o : sessionOptionSpecs())  // with --filter
+    c.options.push_back(std::move(o));
   c.min_positional = 1;
   c.max_positional = 1;
   c.run = runRender;

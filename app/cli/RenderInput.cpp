@@ -32,8 +32,7 @@ void advanceToStep(const std::shared_ptr<const Dataset>& dataset, int k, const S
     return;
   if (source.filter) {
     if (!state.session) {
-      state.session = std::make_shared<RegistrationSession>(
-          dataset, registrationOptionsOf(*source.filter, source.occupancy));
+      state.session = std::make_shared<RegistrationSession>(dataset, source.session);
     }
     state.session->runTo(k, progress);
     state.poses.clear();

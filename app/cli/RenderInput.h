@@ -41,6 +41,9 @@ struct StepSource {
   /// A pose filter ("rbf", "brf", "odometry", "matching"): a RegistrationSession registers each
   /// stop and builds the map, as the workbench does. None: every stop at its odometry pose.
   std::optional<std::string> filter;
+  /// The session's options with `filter` (registrationOptionsOf and the command line's session
+  /// options, SessionArgs.h).
+  RegistrationOptions session;
 };
 
 /// The state after a registration step: the map after step k and the poses of stops 0..k.

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
+#include "MapInput.h"
 #include "RenderInput.h"
 #include "pvgrid/Error.h"
 #include "pvgrid/analysis/DenseVolume.h"
@@ -88,6 +90,8 @@ SceneSpec cloudScene(const ViewData& data, const ViewOptions& options) {
   layer.color_by =
       options.color_by.value_or(data.stops.size() > 1 ? ColorBy::Stop : ColorBy::Height);
   layer.point_size = options.point_size;
+  if (layer.color_by == ColorBy::Height)
+    layer.color_range = options.height_range;
   SceneSpec scene;
   scene.clouds.push_back(layer);
   scene.title = "cloud: " + data.subject;
@@ -208,6 +212,26 @@ SceneSpec trajectoryScene(const ViewData& data, const ViewOptions& options) {
 }
 
 }  // namespace
+
+std::optional<std::pair<double, double>> stopsHeightRange(const Dataset& dataset,
+                                                          const std::optional<double>& clip_z) {
+  const PoseSource poses = odometryPoseSource(dataset);
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -lo;
+  for (std::size_t k = 0; k < dataset.stops.size(); ++k) {
+    const Cloud world = dataset.stopCloud(k).transformed(poses(k));
+    for (std::size_t i = 0; i < world.size(); ++i) {
+      const double z = world.points[i].z();
+      if (world.kinds[i] != BeamKind::Hit || (clip_z && z > *clip_z))
+        continue;
+      lo = std::min(lo, z);
+      hi = std::max(hi, z);
+    }
+  }
+  if (!(lo <= hi))
+    return std::nullopt;
+  return std::make_pair(lo, hi);
+}
 
 const std::vector<ViewInfo>& allViews() {
   static const std::vector<ViewInfo> views = {

@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "pvgrid/analysis/Slice.h"
@@ -52,7 +53,15 @@ struct ViewOptions {
   std::optional<double> clip_z;
   /// Ellipsoid scale of the trajectory view.
   double sigma_scale = 1.0;
+  /// The height scale (metres) of clouds coloured by height; none: each picture's own z range.
+  /// `--steps` sets it (stopsHeightRange), so a height keeps its colour from image to image.
+  std::optional<std::pair<double, double>> height_range;
 };
+
+/// The z range (metres) of every stop's hits at its odometry pose, cut at clip_z; none when
+/// there is no hit.
+std::optional<std::pair<double, double>> stopsHeightRange(const Dataset& dataset,
+                                                          const std::optional<double>& clip_z);
 
 /// What the views draw: the map, the dataset (for sweeps), the stops and the poses.
 struct ViewData {

@@ -207,6 +207,49 @@ class TestEvalCommand : public QObject {
     QCOMPARE(ignored.exit_code, 1);
     QVERIFY2(ignored.err.contains("--odometry-epsilon applies only with --filter"),
              qPrintable(ignored.err));
+    // render --filter takes the same options.
+    const QString png =
+        QString::fromStdString(pvgrid::test::temporaryDirectory("render-options")) + "/r.png";
+    const pvgrid::test::CliRun render_ignored =
+        pvgrid::test::runPvgrid({"render", input, "--out", png, "--match-max-range", "5"});
+    QCOMPARE(render_ignored.exit_code, 1);
+    QVERIFY2(render_ignored.err.contains("--match-max-range applies only with --filter"),
+             qPrintable(render_ignored.err));
+    const pvgrid::test::CliRun render_bad = pvgrid::test::runPvgrid(
+        {"render", input, "--out", png, "--filter", "rbf", "--odometry-floor", "1"});
+    QCOMPARE(render_bad.exit_code, 1);
+    QVERIFY2(render_bad.err.contains("--odometry-floor"), qPrintable(render_bad.err));
+    QVERIFY(!QFile::exists(png));
+  }
+
+  void renderStepsShareOneHeightScale() {
+    // Stop 0 and stop 1 span other heights; with --steps both pictures' clouds use the z range
+    // of every stop, so the scalar bars (colours and labels) of the cloud views are the same.
+    const QString dir =
+        QString::fromStdString(pvgrid::test::temporaryDirectory("render-steps-scale")) + "/steps";
+    const pvgrid::test::CliRun run =
+        pvgrid::test::runPvgrid({"render", sampleSubset(3), "--steps", "--side-by-side", "--stop",
+                                 "1", "--resolution", "0.2", "--size", "800x300", "--out", dir});
+    QVERIFY2(run.exit_code == 0, qPrintable(run.err));
+    const pvgrid::RgbImage a = pvgrid::readPng((dir + "/step_000.png").toStdString());
+    const pvgrid::RgbImage b = pvgrid::readPng((dir + "/step_001.png").toStdString());
+    QCOMPARE(a.width, 800);
+    QCOMPARE(b.width, 800);
+    // The cloud view is the left half; its scalar bar and labels lie in its right fifth.
+    int differing = 0;
+    int coloured = 0;
+    for (int y = 0; y < a.height; ++y) {
+      for (int x = 320; x < 400; ++x) {
+        const std::uint8_t* p = a.at(x, y);
+        const std::uint8_t* q = b.at(x, y);
+        if (p[0] != q[0] || p[1] != q[1] || p[2] != q[2])
+          ++differing;
+        if (p[0] != p[1] || p[1] != p[2])
+          ++coloured;
+      }
+    }
+    QVERIFY2(coloured > 200, qPrintable(QString::number(coloured)));  // the bar is there
+    QCOMPARE(differing, 0);
   }
 
   void evalRejectsAnUnknownFilter() {
