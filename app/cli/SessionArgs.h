@@ -1,8 +1,8 @@
 #pragma once
 /// \file SessionArgs.h
 /// The registration session's options on the command line, shared by the commands that run a
-/// session (`build --filter`, `eval`): the scan matcher's (MatcherArgs.h), the odometry and
-/// measurement models of the pose filters and the matching range.
+/// session (`build --filter`, `eval`, `render --filter`): the scan matcher's (MatcherArgs.h), the
+/// odometry and measurement models of the pose filters and the matching range.
 
 #include <vector>
 

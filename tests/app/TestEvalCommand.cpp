@@ -173,10 +173,14 @@ class TestEvalCommand : public QObject {
     const double match = stopOneSigmaY({"--measurement-floor", "0.0005,0.01"});
     QVERIFY2(prior_only > 0.004 && prior_only < 0.006, qPrintable(QString::number(prior_only)));
     QVERIFY2(match > 0.0 && match < 0.001, qPrintable(QString::number(match)));
-    // A wider odometry model widens the prior (and so the posterior without a match).
-    const double wide = stopOneSigmaY(
-        {"--measurement-floor", "1,30", "--odometry-epsilon", "0.5", "--odometry-floor", "0.02,1"});
+    // A wider odometry floor widens the prior (and so the posterior without a match); with
+    // epsilon 0.01 the floor alone decides.
+    const double wide = stopOneSigmaY({"--measurement-floor", "1,30", "--odometry-epsilon", "0.01",
+                                       "--odometry-floor", "0.02,1"});
     QVERIFY2(wide > 0.019, qPrintable(QString::number(wide)));
+    const double narrow = stopOneSigmaY({"--measurement-floor", "1,30", "--odometry-epsilon",
+                                         "0.01", "--odometry-floor", "0.001,1"});
+    QVERIFY2(narrow < 0.005, qPrintable(QString::number(narrow)));
 
     const QString dir =
         QString::fromStdString(pvgrid::test::temporaryDirectory("eval-options")) + "/report";

@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 
 #include "../map/Parallel.h"
+#include "IterationCycle.h"
 #include "ScanMatcherDetail.h"
 
 namespace pvgrid::detail {
@@ -21,8 +22,10 @@ using Vector6 = Eigen::Matrix<double, 6, 1>;
 constexpr double kExtrapolationCosine = 0.9;
 /// The extrapolated rest of a series is at most this many steps.
 constexpr double kMaxExtrapolation = 4.0;
-/// Longest cycle of transforms the iteration is checked for (in iterations).
-constexpr int kMaxCycle = 4;
+/// A cycle of transforms counts as convergence when it spans at most this share of the
+/// stage's leaf (1 mm without downsampling) and kCycleSpreadRadians.
+constexpr double kCycleSpreadShareOfLeaf = 0.01;
+constexpr double kCycleSpreadRadians = 1e-3;
 
 /// The normal equations of one iteration (H delta = -g), summed over correspondences.
 struct Normal {
@@ -122,16 +125,6 @@ Normal normalEquations(const PreparedCloud& source, const PreparedCloud& target,
   return total;
 }
 
-/// True when `a` and `b` differ by less than the options' epsilons.
-bool sameTransform(const Eigen::Matrix4d& a, const Eigen::Matrix4d& b,
-                   const ScanMatcherOptions& options) {
-  const Eigen::Matrix3d turn = a.topLeftCorner<3, 3>() * b.topLeftCorner<3, 3>().transpose();
-  const double angle = Eigen::AngleAxisd(turn).angle();
-  return (a.topRightCorner<3, 1>() - b.topRightCorner<3, 1>()).norm() <
-             options.transformation_epsilon &&
-         angle < options.rotation_epsilon;
-}
-
 /// The transform exp(delta) of a step delta = (v, w) (rotation vector w, translation v).
 Eigen::Matrix4d stepOf(const Vector6& delta) {
   Eigen::Matrix4d step = Eigen::Matrix4d::Identity();
@@ -157,9 +150,12 @@ Alignment solveAlignment(PreparedCloud& source, PreparedCloud& target, const Eig
   Eigen::Matrix4d transform = guess;
   std::vector<int> nearest;
   Vector6 previous = Vector6::Zero();
-  // The transforms the last kMaxCycle iterations ended with (recent[i % kMaxCycle] after
-  // iteration i).
-  Eigen::Matrix4d recent[kMaxCycle];
+  // A cycle between correspondence sets (the 3DTK scans' stop 1: two transforms 33 um apart,
+  // until the iteration limit) ends the iteration as converged.
+  const double spread_m =
+      options.voxel_leaf_size > 0.0 ? kCycleSpreadShareOfLeaf * options.voxel_leaf_size : 1e-3;
+  IterationCycle cycle(guess, options.transformation_epsilon, options.rotation_epsilon, spread_m,
+                       kCycleSpreadRadians);
   while (out.iterations < options.max_iterations) {
     correspondences(source, target, transform, max_squared, threads, nearest);
     if (options.method != MatchMethod::PointToPoint)
@@ -196,19 +192,10 @@ Alignment solveAlignment(PreparedCloud& source, PreparedCloud& target, const Eig
     } else {
       previous = delta;
     }
-    // Nearest-neighbour correspondences can flip between two (or a few) sets, each step undoing
-    // the one before: the iteration has then come back to a transform it had 2..kMaxCycle
-    // iterations ago and steps the same cycle until max_iterations. It is as converged as it
-    // gets (the 3DTK scans' stop 1 cycles between two transforms 33 um apart).
-    for (int lag = 2; lag <= kMaxCycle && lag <= out.iterations - 1; ++lag) {
-      if (sameTransform(transform, recent[(out.iterations - lag) % kMaxCycle], options)) {
-        out.converged = true;
-        break;
-      }
-    }
-    if (out.converged)
+    if (cycle.add(transform)) {
+      out.converged = true;
       break;
-    recent[out.iterations % kMaxCycle] = transform;
+    }
   }
   out.transform = transform;
   out.converged = out.converged && transform.allFinite();

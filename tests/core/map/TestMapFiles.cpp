@@ -301,6 +301,8 @@ class TestMapFiles : public QObject {
     qInfo("first allocated block: (%d, %d, %d) with 1 thread, (%d, %d, %d) with 2",
           first_blocks[0].x, first_blocks[0].y, first_blocks[0].z, first_blocks[1].x,
           first_blocks[1].y, first_blocks[1].z);
+    QVERIFY2(!(first_blocks[0] == first_blocks[1]),
+             "the grids allocate in the same order: no test");
     QVERIFY(files[0] == files[1]);
   }
 

@@ -6,6 +6,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "../../../core/src/registration/IterationCycle.h"
 #include "TestData.h"
 #include "pvgrid/Error.h"
 #include "pvgrid/Units.h"
@@ -204,6 +205,54 @@ class TestScanMatcher : public QObject {
     QVERIFY(sigma[0] > 5.0 * sigma[1]);
     QVERIFY(sigma[0] > 5.0 * sigma[2]);
   }
+  void iterationThatReturnsToAnEarlierTransformHasConverged() {
+    using detail::IterationCycle;
+    const auto shifted = [](double x, double yaw = 0.0) {
+      Eigen::Matrix4d t = Eigen::Matrix4d::Identity();
+      t.topLeftCorner<3, 3>() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).matrix();
+      t(0, 3) = x;
+      return t;
+    };
+    // Epsilons 10 um / 1e-5 rad; a cycle may span 0.5 mm / 1e-3 rad (1 % of a 5 cm leaf).
+    const auto cycle = [&] { return IterationCycle(shifted(0.0), 1e-5, 1e-5, 5e-4, 1e-3); };
+    {
+      // Two transforms 33 um apart, back and forth (the 3DTK scans' stop 1): found at the
+      // first return.
+      IterationCycle c = cycle();
+      QVERIFY(!c.add(shifted(33e-6)));
+      QVERIFY(c.add(shifted(1e-6)));
+    }
+    {
+      // A cycle of three, with a small turn.
+      IterationCycle c = cycle();
+      QVERIFY(!c.add(shifted(40e-6, 2e-5)));
+      QVERIFY(!c.add(shifted(-30e-6, -1e-5)));
+      QVERIFY(c.add(shifted(2e-6)));
+    }
+    {
+      // Back and forth between poses 2 cm apart: no convergence.
+      IterationCycle c = cycle();
+      for (int i = 1; i <= 10; ++i)
+        QVERIFY(!c.add(shifted(i % 2 ? 0.02 : 0.0)));
+    }
+    {
+      // Steady progress in one direction, however small the steps, never cycles.
+      IterationCycle c = cycle();
+      double x = 0.0;
+      for (int i = 1; i <= 20; ++i) {
+        x += 2e-5;
+        QVERIFY(!c.add(shifted(x)));
+      }
+    }
+    {
+      // A return after more than IterationCycle::kMaxLength iterations is not looked for.
+      IterationCycle c = cycle();
+      for (int i = 1; i <= IterationCycle::kMaxLength; ++i)
+        QVERIFY(!c.add(shifted(i * 1e-4)));
+      QVERIFY(!c.add(shifted(0.0)));
+    }
+  }
+
   void tooFewPointsAreAnError() {
     Cloud tiny;
     tiny.add(Eigen::Vector3f(1, 0, 0), Eigen::Vector3f::Zero(), BeamKind::Hit);

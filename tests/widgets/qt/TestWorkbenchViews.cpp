@@ -208,8 +208,7 @@ class TestWorkbenchViews : public QObject {
   }
 
   void registrationPanelSetsTheMatchingCost() {
-    // The 3DTK scans need point-to-plane (docs/registration.md): the panel offers the
-    // matcher's costs, as pvgrid build --method.
+    // The panel offers the matcher's costs, as pvgrid build --method.
     RegistrationPanel panel(*session_);
     QComboBox* method = nullptr;
     for (QComboBox* box : panel.findChildren<QComboBox*>()) {
@@ -238,14 +237,14 @@ class TestWorkbenchViews : public QObject {
     QCOMPARE(shown.match_max_range, defaults.match_max_range);
     RegistrationOptions o = shown;
     o.filter_options.odometry_floor_translation = 0.0001;
-    o.filter_options.odometry_floor_rotation = degToRad(0.0057);
+    o.filter_options.odometry_floor_rotation = 1e-4;  // the simulator's: 0.00573 deg
     o.filter_options.measurement_floor_translation = 0.0003;
     o.filter_options.measurement_floor_rotation = degToRad(0.002);
     o.match_max_range = 7.5;
     panel.setOptions(o);
     const RegistrationOptions back = panel.options();
     QCOMPARE(back.filter_options.odometry_floor_translation, 0.0001);
-    QVERIFY(std::abs(back.filter_options.odometry_floor_rotation - degToRad(0.0057)) < 1e-12);
+    QVERIFY(std::abs(back.filter_options.odometry_floor_rotation - 1e-4) < 1e-8);  // 5 decimals
     QCOMPARE(back.filter_options.measurement_floor_translation, 0.0003);
     QVERIFY(std::abs(back.filter_options.measurement_floor_rotation - degToRad(0.002)) < 1e-12);
     QCOMPARE(back.match_max_range, 7.5);

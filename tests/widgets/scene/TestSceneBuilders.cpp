@@ -22,6 +22,7 @@
 #include "pvgrid/Error.h"
 #include "pvgrid/offscreen/OffscreenRender.h"
 #include "pvgrid/offscreen/OffscreenRenderWindow.h"
+#include "pvgrid/scene/AnalysisLayers.h"
 #include "pvgrid/scene/ColorMap.h"
 #include "pvgrid/scene/vtk/Camera.h"
 #include "pvgrid/scene/vtk/CloudActor.h"
@@ -87,6 +88,42 @@ class TestSceneBuilders : public QObject {
     QVERIFY(std::abs(built.coloring.max - 1.04) < 1e-6);
     // The lowest point gets viridis(0) = (0.267, 0.005, 0.329) -> (68, 1, 84).
     QCOMPARE(colorAt(polyDataOf(built), 0), std::make_tuple(68, 1, 84));
+  }
+
+  void fixedColourRangeGivesTheSameColourForTheSameHeight() {
+    // Two clouds spanning other heights share a scale: z = 1.0 has one colour in both.
+    CloudLayer low;
+    low.cloud = std::make_shared<Cloud>(gridCloud(5, 1.0));
+    CloudLayer high;
+    high.cloud = std::make_shared<Cloud>(gridCloud(5, 0.5));
+    low.color_range = high.color_range = std::make_pair(0.0, 2.0);
+    const CloudActor a = buildCloudActor(low);
+    const CloudActor b = buildCloudActor(high);
+    QCOMPARE(a.coloring.min, 0.0);
+    QCOMPARE(a.coloring.max, 2.0);
+    QCOMPARE(b.coloring.max, 2.0);
+    // Point 0 of `low` is at z = 1.0, the middle of the scale; viridis(0.5) = (33, 145, 140).
+    const Rgb mid = sampleColorMap(ColorMapName::Viridis, 0.5);
+    const auto expected =
+        std::make_tuple(int(std::lround(mid.r * 255)), int(std::lround(mid.g * 255)),
+                        int(std::lround(mid.b * 255)));
+    QCOMPARE(colorAt(polyDataOf(a), 0), expected);
+    // `high` reaches z = 1.0 at i = 50, beyond its 5 x 5 points: its highest point (z = 0.54)
+    // is darker than the middle, unlike with its own range, where it takes the top colour.
+    QVERIFY(std::get<1>(colorAt(polyDataOf(b), 24)) < std::get<1>(expected));
+  }
+
+  void automaticArrowSpacingGrowsWithTheMap() {
+    GradientField room;
+    room.lattice.dims = Eigen::Vector3i(162, 122, 54);  // 8 x 6 m at 5 cm
+    GradientField corridor;
+    corridor.lattice.dims = Eigen::Vector3i(820, 120, 260);  // 41 m long
+    QCOMPARE(autoArrowStride(room), kMinAutoArrowStride);
+    QCOMPARE(autoArrowStride(corridor), 8);
+    QCOMPARE(arrowOptionsFor(corridor, {}).stride, 8);
+    GradientArrowLayerOptions fixed;
+    fixed.stride = 2;
+    QCOMPARE(arrowOptionsFor(corridor, fixed).stride, 2);
   }
 
   void colourByStopGivesDistinctColours() {

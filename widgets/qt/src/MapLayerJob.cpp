@@ -21,8 +21,11 @@ MapLayerResult computeMapLayers(const MapLayerJob& job) {
     arrow_options.stride = o.arrow_spacing_cells;
     arrow_options.min_magnitude_share = o.min_magnitude_share;
     result.arrows = gradientArrowLayer(*field.gradient, arrow_options);
-    if (o.arrows)
-      parts << QObject::tr("%1 arrows").arg(result.arrows->arrows->size());
+    if (o.arrows) {
+      parts << QObject::tr("%1 arrows, every %2 cells")
+                   .arg(result.arrows->arrows->size())
+                   .arg(result.arrows->arrows->stride);
+    }
     if (o.streamlines) {
       const std::vector<Eigen::Vector3d> seeds =
           job.picked ? seedsAroundCell(*job.map, *job.picked)

@@ -69,8 +69,11 @@ void MapLayersPanel::buildUi() {
   auto* form = new QFormLayout;
   arrows_ = new QCheckBox(tr("gradient arrows (-grad p)"), this);
   spacing_ = new QSpinBox(this);
-  spacing_->setRange(1, 50);
+  spacing_->setRange(0, 50);
   spacing_->setSuffix(tr(" cells"));
+  spacing_->setSpecialValueText(tr("auto"));
+  spacing_->setToolTip(
+      tr("cells between arrows; auto: about a hundredth of the map's extent, at least 3"));
   guardValueBox(spacing_);
   form->addRow(arrows_);
   form->addRow(tr("spacing"), spacing_);

@@ -47,12 +47,12 @@ RegistrationPanel::RegistrationPanel(WorkbenchSession& session, QWidget* parent)
   odometry_floor_m_ =
       valueBox(this, 0.0, 1.0, 4, 0.001, tr("smallest odometry sigma of x, y, z (metres)"));
   odometry_floor_deg_ =
-      valueBox(this, 0.0, 30.0, 4, 0.01, tr("smallest odometry sigma of the rotations (degrees)"));
+      valueBox(this, 0.0, 30.0, 5, 0.01, tr("smallest odometry sigma of the rotations (degrees)"));
   measurement_floor_m_ = valueBox(
       this, 0.0, 1.0, 4, 0.001,
       tr("added in quadrature to the matcher's x, y, z sigmas (metres); calibrate per sensor"));
   measurement_floor_deg_ =
-      valueBox(this, 0.0, 30.0, 4, 0.01,
+      valueBox(this, 0.0, 30.0, 5, 0.01,
                tr("added in quadrature to the matcher's rotation sigmas (degrees)"));
   match_range_ = valueBox(this, 0.0, 1000.0, 1, 1.0,
                           tr("match only hits within this range of the sensor (metres; 0: all)"));

@@ -107,7 +107,7 @@ SceneSpec SideBySideView::cloudScene(int step) const {
 std::optional<std::pair<double, double>> SideBySideView::heightRange() const {
   const int last = session_.completedSteps() - 1;
   const std::shared_ptr<const VoxelGrid> map = last >= 0 ? session_.mapAfter(last) : nullptr;
-  if (map != height_.map) {
+  if (map != height_.map.lock() || !map) {
     height_ = {map, std::nullopt};
     if (map) {
       double lo = std::numeric_limits<double>::infinity();

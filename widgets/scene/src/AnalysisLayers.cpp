@@ -27,9 +27,14 @@ AnalysisField analysisFieldOf(const VoxelGrid& grid, const std::optional<double>
   return field;
 }
 
+int autoArrowStride(const GradientField& field) {
+  const int extent = std::max(field.lattice.dims.x(), field.lattice.dims.y());
+  return std::max(kMinAutoArrowStride, static_cast<int>(std::lround(extent / 100.0)));
+}
+
 ArrowOptions arrowOptionsFor(const GradientField& field, const GradientArrowLayerOptions& options) {
   ArrowOptions arrow_options;
-  arrow_options.stride = std::max(1, options.stride);
+  arrow_options.stride = options.stride > 0 ? options.stride : autoArrowStride(field);
   arrow_options.min_magnitude = options.min_magnitude_share * field.maxMagnitude();
   return arrow_options;
 }

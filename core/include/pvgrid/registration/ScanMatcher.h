@@ -93,7 +93,9 @@ struct MatchResult {
   double inlier_share = 0.0;
   /// ICP iterations run.
   int iterations = 0;
-  /// True when the iteration stopped on the epsilons before max_iterations.
+  /// True when the iteration stopped before max_iterations: on the epsilons, or (pvgrid's own
+  /// solver) on coming back to a transform of 2-4 iterations before, within 1 % of the leaf
+  /// and 1e-3 rad all along (correspondences flipping between a few sets).
   bool converged = false;
   /// True when converged and the fitness and inlier share pass the options' limits; callers
   /// fall back to the prior otherwise.

@@ -33,8 +33,9 @@ struct MapLayerResult;
 struct MapLayerOptions {
   /// Draw the gradient arrows (-grad p).
   bool arrows = false;
-  /// Spacing of the arrows in cells (sampleArrows' stride).
-  int arrow_spacing_cells = 3;
+  /// Spacing of the arrows in cells (sampleArrows' stride); 0 = automatic (autoArrowStride:
+  /// about a hundredth of the map's extent, at least 3 cells).
+  int arrow_spacing_cells = 0;
   /// Keep arrows above this share of the largest |grad p|.
   double min_magnitude_share = 0.35;
   /// Draw streamlines: seeded around the picked cell when there is one, else at up to

@@ -81,7 +81,8 @@ class SideBySideView : public QWidget {
   /// last completed step (every stop's cloud then shares one scale), computed once per map.
   std::optional<std::pair<double, double>> heightRange() const;
   mutable struct HeightRange {
-    std::shared_ptr<const VoxelGrid> map;
+    /// The map it was computed for (not kept alive by the cache).
+    std::weak_ptr<const VoxelGrid> map;
     std::optional<std::pair<double, double>> z;
   } height_;
 };

@@ -47,11 +47,18 @@ AnalysisField analysisFieldOf(const VoxelGrid& grid, const std::optional<double>
 /// Options of the gradient arrows: every `stride`-th cell, keeping samples above a share of the
 /// largest magnitude.
 struct GradientArrowLayerOptions {
-  /// Spacing of the arrows in cells (>= 1).
-  int stride = 3;
+  /// Spacing of the arrows in cells of the field (>= 1), or 0: autoArrowStride of the field.
+  int stride = 0;
   /// Keep samples with |grad p| above this share of the field's largest magnitude.
   double min_magnitude_share = 0.35;
 };
+
+/// The arrow spacing (in cells) of the automatic stride: about a hundredth of the field's
+/// largest horizontal extent, at least kMinAutoArrowStride cells, so the arrows (1.5 spacings
+/// long at most) stay visible on a 40 m map as on a room.
+int autoArrowStride(const GradientField& field);
+/// The smallest automatic stride (the spacing on rooms up to about 15 m at 5 cm).
+inline constexpr int kMinAutoArrowStride = 3;
 
 /// The core options sampleArrows is called with for these layer options on `field`.
 ArrowOptions arrowOptionsFor(const GradientField& field, const GradientArrowLayerOptions& options);
