@@ -98,6 +98,7 @@ class TestGradient : public QObject {
     ArrowSamples a = sampleArrows(f, o);
     QCOMPARE(a.visited, std::size_t(5 * 3 * 3));
     QCOMPARE(a.size(), std::size_t(45));
+    QVERIFY(std::abs(a.spacing - 2 * f.lattice.spacing) < 1e-12);
     QVERIFY(a.positions[1].isApprox(f.lattice.position(2, 0, 0)));
     QVERIFY((a.vectors[0] - Eigen::Vector3d(-kSlope, 0, 0)).norm() < 1e-5);  // -grad p
     QVERIFY(std::abs(a.magnitudes[0] - kSlope) < 1e-5);
@@ -111,6 +112,45 @@ class TestGradient : public QObject {
     QCOMPARE(sampleArrows(f, o).size(), std::size_t(0));
     QCOMPARE(sampleArrows(f, o).visited, std::size_t(16));
   }
+  void strongestPickKeepsAThinSurfaceThatLatticePointsMiss() {
+    // A one-cell wall at x = 4 (p 0.97) in a 10 x 4 x 4 volume of free space (p 0.2): the
+    // gradient is (0.97 - 0.2) / 0.2 = 3.85 per metre in the cells beside it (x = 3 and 5) and
+    // 0 elsewhere, the wall's own cell included.
+    Lattice lattice;
+    lattice.dims = Eigen::Vector3i(10, 4, 4);
+    lattice.spacing = 0.1;
+    DenseVolume v = DenseVolume::filled(lattice, 0.2f, false);
+    for (int k = 0; k < 4; ++k)
+      for (int j = 0; j < 4; ++j)
+        v.probability[lattice.index(4, j, k)] = 0.97f;
+    const GradientField f = computeGradient(v);
+    QVERIFY(std::abs(f.maxMagnitude() - 3.85) < 1e-4);
+    ArrowOptions o;
+    o.stride = 3;
+    o.min_magnitude = 0.5 * f.maxMagnitude();
+    o.pick = ArrowPick::Strongest;
+    // Blocks of 3 cells: x 0-2, 3-5, 6-8, 9; y and z 0-2, 3. The block x 3-5 of each (y, z)
+    // block keeps one arrow, at x = 3 (the first of the two equal cells).
+    const ArrowSamples strongest = sampleArrows(f, o);
+    QCOMPARE(strongest.visited, std::size_t(4 * 2 * 2));
+    QCOMPARE(strongest.size(), std::size_t(4));
+    for (std::size_t a = 0; a < strongest.size(); ++a) {
+      QVERIFY(std::abs(strongest.positions[a].x() - lattice.position(3, 0, 0).x()) < 1e-12);
+      QVERIFY(std::abs(strongest.magnitudes[a] - f.maxMagnitude()) < 1e-5);
+    }
+    // At a stride of 4 the lattice points (x = 0, 4, 8) fall on the wall and into the air: no
+    // arrow at all; the strongest cells of the blocks x 0-3 and 4-7 are x = 3 and x = 5.
+    o.stride = 4;
+    o.pick = ArrowPick::LatticePoint;
+    QCOMPARE(sampleArrows(f, o).size(), std::size_t(0));
+    o.pick = ArrowPick::Strongest;
+    const ArrowSamples wide = sampleArrows(f, o);
+    QCOMPARE(wide.size(), std::size_t(2));
+    QVERIFY(std::abs(wide.positions[0].x() - lattice.position(3, 0, 0).x()) < 1e-12);
+    QVERIFY(std::abs(wide.positions[1].x() - lattice.position(5, 0, 0).x()) < 1e-12);
+    QVERIFY(wide.vectors[0].x() < 0.0 && wide.vectors[1].x() > 0.0);  // -grad p: off the wall
+  }
+
   void streamlineInLinearFieldIsStraightAlongMinusGradient() {
     const GradientField f = computeGradient(rampVolume());
     const Eigen::Vector3d seed(0.72, 0.23, 0.21);

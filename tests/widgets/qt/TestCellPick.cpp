@@ -236,6 +236,7 @@ class TestCellPick : public QObject {
     ArrowOptions arrow_options;
     arrow_options.stride = 2;
     arrow_options.min_magnitude = 0.35 * field.maxMagnitude();
+    arrow_options.pick = ArrowPick::Strongest;
     const ArrowSamples expected = sampleArrows(field, arrow_options);
     QVERIFY(expected.size() > 50);
     QCOMPARE(overlay.arrows[0].arrows->size(), expected.size());

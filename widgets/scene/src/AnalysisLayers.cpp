@@ -35,6 +35,7 @@ int autoArrowStride(const GradientField& field) {
 ArrowOptions arrowOptionsFor(const GradientField& field, const GradientArrowLayerOptions& options) {
   ArrowOptions arrow_options;
   arrow_options.stride = options.stride > 0 ? options.stride : autoArrowStride(field);
+  arrow_options.pick = ArrowPick::Strongest;
   arrow_options.min_magnitude = options.min_magnitude_share * field.maxMagnitude();
   return arrow_options;
 }

@@ -19,9 +19,12 @@
 namespace pvgrid {
 namespace {
 
-/// Distance between neighbouring samples of the coarse lattice: the smallest non-zero distance
-/// between consecutive samples (they are visited in lattice order), or 0.15 m without any.
+/// Distance between neighbouring samples of the coarse lattice (ArrowSamples::spacing), or for
+/// samples made without it the smallest non-zero distance between consecutive ones (they are
+/// visited in lattice order), or 0.15 m without any.
 double sampleSpacing(const ArrowSamples& arrows) {
+  if (arrows.spacing > 0.0)
+    return arrows.spacing;
   double spacing = std::numeric_limits<double>::infinity();
   for (std::size_t i = 1; i < arrows.size(); ++i) {
     const double d = (arrows.positions[i] - arrows.positions[i - 1]).norm();
@@ -82,7 +85,12 @@ LayerProps buildArrowActors(const ArrowLayer& layer) {
   mapper->SetOrientationModeToDirection();
   mapper->SetScaleArray("magnitude");
   mapper->SetScaleModeToScaleByMagnitude();
-  mapper->SetScaleFactor(max_length / coloring.max);
+  // Lengths from half of max_length (the weakest arrow) to max_length (the strongest): the
+  // glyph mapper maps the magnitude range [-max, max] to [0, 1]. Colour tells the magnitude;
+  // arrows proportional to it would shrink the weak ones on a large map to specks.
+  mapper->ClampingOn();
+  mapper->SetRange(-coloring.max, coloring.max);
+  mapper->SetScaleFactor(max_length);
   mapper->SetLookupTable(buildLookupTable(coloring));
   mapper->SetScalarModeToUsePointFieldData();
   mapper->SelectColorArray("magnitude");

@@ -12,6 +12,16 @@
 
 namespace pvgrid {
 
+/// Which cell of the coarse lattice a sample is taken from.
+enum class ArrowPick {
+  /// The lattice point itself: every stride-th cell along each axis, from cell 0.
+  LatticePoint,
+  /// The cell with the largest |grad p| of each stride^3 block of cells (from cell 0), at its
+  /// own centre: surfaces one or two cells thick keep their arrows at any spacing, where
+  /// lattice points would mostly fall into the flat air beside them.
+  Strongest,
+};
+
 /// Options of sampleArrows.
 struct ArrowOptions {
   /// Take every stride-th cell along each axis, starting at cell 0 (>= 1).
@@ -22,6 +32,8 @@ struct ArrowOptions {
   double min_magnitude = 0.0;
   /// Arrows along -grad p (Descent, away from obstacles) or +grad p.
   FieldDirection direction = FieldDirection::Descent;
+  /// The cell each sample comes from.
+  ArrowPick pick = ArrowPick::LatticePoint;
 };
 
 /// Arrow samples: position, vector (+-grad p, per metre) and magnitude, index-aligned.
@@ -32,10 +44,12 @@ struct ArrowSamples {
   std::vector<Eigen::Vector3d> vectors;
   /// |grad p| at each.
   std::vector<double> magnitudes;
-  /// Coarse lattice points visited (kept or not).
+  /// Coarse lattice points (or blocks, ArrowPick::Strongest) visited, kept or not.
   std::size_t visited = 0;
   /// The stride used.
   int stride = 1;
+  /// The coarse lattice's spacing: stride times the field's cell size (metres).
+  double spacing = 0.0;
   /// Number of kept samples.
   std::size_t size() const { return positions.size(); }
 };

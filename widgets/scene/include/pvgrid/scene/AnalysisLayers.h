@@ -60,7 +60,8 @@ int autoArrowStride(const GradientField& field);
 /// The smallest automatic stride (the spacing on rooms up to about 15 m at 5 cm).
 inline constexpr int kMinAutoArrowStride = 3;
 
-/// The core options sampleArrows is called with for these layer options on `field`.
+/// The core options sampleArrows is called with for these layer options on `field`: the
+/// strongest cell of each stride^3 block (ArrowPick::Strongest).
 ArrowOptions arrowOptionsFor(const GradientField& field, const GradientArrowLayerOptions& options);
 
 /// Arrows of `field` (analysis::sampleArrows with arrowOptionsFor).

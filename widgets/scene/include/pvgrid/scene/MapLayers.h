@@ -72,12 +72,14 @@ struct VoxelLayer {
   std::size_t lod_min_quads = 150000;
 };
 
-/// Gradient arrows (analysis::sampleArrows) as glyphs: length and colour by magnitude.
+/// Gradient arrows (analysis::sampleArrows) as glyphs: colour by magnitude, length from half of
+/// max_length (magnitude 0) to max_length (the largest magnitude).
 struct ArrowLayer {
   /// The samples; shared, never copied.
   std::shared_ptr<const ArrowSamples> arrows;
-  /// Length of the longest arrow, metres; 0 = 1.5 x the spacing of the samples (the smallest
-  /// distance between consecutive ones; 0.15 m for a single sample).
+  /// Length of the longest arrow, metres; 0 = 1.5 x the spacing of the samples
+  /// (ArrowSamples::spacing; without it the smallest distance between consecutive ones, 0.15 m
+  /// for a single sample).
   double max_length = 0.0;
   /// Colour map over [0, largest magnitude].
   ColorMapName color_map = ColorMapName::Viridis;
