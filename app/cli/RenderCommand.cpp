@@ -180,12 +180,13 @@ int runRender(const ParsedArgs& args) {
   StepState state;
 
   if (steps) {
-    // Clouds coloured by height share one scale over the images.
+    // Clouds coloured by height (each image's cloud is one stop's) share one scale over the
+    // images.
     bool cloud_view = side_by_side;
     for (const ViewInfo& v : views)
       cloud_view = cloud_view || std::string(v.name) == "cloud";
-    if (cloud_view)
-      options.height_range = stopsHeightRange(dataset, options.clip_z);
+    if (cloud_view && options.color_by.value_or(ColorBy::Height) == ColorBy::Height)
+      options.height_range = stopsHeightRange(dataset, last, options.clip_z);
     std::error_code ec;
     std::filesystem::create_directories(*out, ec);
     if (!std::filesystem::is_directory(*out))

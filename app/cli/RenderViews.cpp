@@ -213,12 +213,12 @@ SceneSpec trajectoryScene(const ViewData& data, const ViewOptions& options) {
 
 }  // namespace
 
-std::optional<std::pair<double, double>> stopsHeightRange(const Dataset& dataset,
+std::optional<std::pair<double, double>> stopsHeightRange(const Dataset& dataset, int last,
                                                           const std::optional<double>& clip_z) {
   const PoseSource poses = odometryPoseSource(dataset);
   double lo = std::numeric_limits<double>::infinity();
   double hi = -lo;
-  for (std::size_t k = 0; k < dataset.stops.size(); ++k) {
+  for (std::size_t k = 0; k < dataset.stops.size() && static_cast<int>(k) <= last; ++k) {
     const Cloud world = dataset.stopCloud(k).transformed(poses(k));
     for (std::size_t i = 0; i < world.size(); ++i) {
       const double z = world.points[i].z();

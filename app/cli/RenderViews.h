@@ -58,9 +58,9 @@ struct ViewOptions {
   std::optional<std::pair<double, double>> height_range;
 };
 
-/// The z range (metres) of every stop's hits at its odometry pose, cut at clip_z; none when
-/// there is no hit.
-std::optional<std::pair<double, double>> stopsHeightRange(const Dataset& dataset,
+/// The z range (metres) of the hits of stops 0..last at their odometry poses, cut at clip_z;
+/// none when there is no hit.
+std::optional<std::pair<double, double>> stopsHeightRange(const Dataset& dataset, int last,
                                                           const std::optional<double>& clip_z);
 
 /// What the views draw: the map, the dataset (for sweeps), the stops and the poses.

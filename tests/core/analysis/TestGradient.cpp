@@ -113,41 +113,51 @@ class TestGradient : public QObject {
     QCOMPARE(sampleArrows(f, o).visited, std::size_t(16));
   }
   void strongestPickKeepsAThinSurfaceThatLatticePointsMiss() {
-    // A one-cell wall at x = 4 (p 0.97) in a 10 x 4 x 4 volume of free space (p 0.2): the
-    // gradient is (0.97 - 0.2) / 0.2 = 3.85 per metre in the cells beside it (x = 3 and 5) and
-    // 0 elsewhere, the wall's own cell included.
+    // A one-cell wall at x = 4 in a 10 x 5 x 4 volume of free space (p 0.2); the wall's p is
+    // 0.8, 0.97 in its row y = 4. Beside it (x = 3 and 5) |grad p| is (0.8 - 0.2) / 0.2 = 3 per
+    // metre, 3.85 in row y = 4; the wall's own cells have only small y components (0.85 at
+    // y = 3, 1.7 at y = 4) and the air none.
     Lattice lattice;
-    lattice.dims = Eigen::Vector3i(10, 4, 4);
+    lattice.dims = Eigen::Vector3i(10, 5, 4);
     lattice.spacing = 0.1;
     DenseVolume v = DenseVolume::filled(lattice, 0.2f, false);
     for (int k = 0; k < 4; ++k)
-      for (int j = 0; j < 4; ++j)
-        v.probability[lattice.index(4, j, k)] = 0.97f;
+      for (int j = 0; j < 5; ++j)
+        v.probability[lattice.index(4, j, k)] = j == 4 ? 0.97f : 0.8f;
     const GradientField f = computeGradient(v);
     QVERIFY(std::abs(f.maxMagnitude() - 3.85) < 1e-4);
+    const auto positionsOf = [&](const ArrowSamples& a) {
+      std::vector<Eigen::Vector3i> cells;
+      for (const Eigen::Vector3d& p : a.positions) {
+        const Eigen::Vector3d c = lattice.fractionalIndex(p);
+        cells.emplace_back(int(std::lround(c.x())), int(std::lround(c.y())),
+                           int(std::lround(c.z())));
+      }
+      return cells;
+    };
     ArrowOptions o;
     o.stride = 3;
-    o.min_magnitude = 0.5 * f.maxMagnitude();
     o.pick = ArrowPick::Strongest;
-    // Blocks of 3 cells: x 0-2, 3-5, 6-8, 9; y and z 0-2, 3. The block x 3-5 of each (y, z)
-    // block keeps one arrow, at x = 3 (the first of the two equal cells).
+    // Blocks of 3: x 0-2, 3-5, 6-8, 9; y 0-2, 3-4; z 0-2, 3. Only the blocks x 3-5 hold
+    // gradient; in the blocks y 3-4 the first cell kept, (3, 3, z) at 3, is weaker than
+    // (3, 4, z) at 3.85, the strongest (the first of two equal ones).
     const ArrowSamples strongest = sampleArrows(f, o);
     QCOMPARE(strongest.visited, std::size_t(4 * 2 * 2));
-    QCOMPARE(strongest.size(), std::size_t(4));
-    for (std::size_t a = 0; a < strongest.size(); ++a) {
-      QVERIFY(std::abs(strongest.positions[a].x() - lattice.position(3, 0, 0).x()) < 1e-12);
-      QVERIFY(std::abs(strongest.magnitudes[a] - f.maxMagnitude()) < 1e-5);
-    }
+    const std::vector<Eigen::Vector3i> expected = {{3, 0, 0}, {3, 4, 0}, {3, 0, 3}, {3, 4, 3}};
+    QCOMPARE(positionsOf(strongest), expected);
+    QVERIFY(std::abs(strongest.magnitudes[0] - 3.0) < 1e-4);
+    QVERIFY(std::abs(strongest.magnitudes[1] - 3.85) < 1e-4);
+    QVERIFY(std::abs(strongest.spacing - 0.3) < 1e-12);
     // At a stride of 4 the lattice points (x = 0, 4, 8) fall on the wall and into the air: no
-    // arrow at all; the strongest cells of the blocks x 0-3 and 4-7 are x = 3 and x = 5.
+    // arrow above 2 per metre; the strongest cells of the blocks x 0-3 and 4-7 lie beside it.
     o.stride = 4;
+    o.min_magnitude = 2.0;
     o.pick = ArrowPick::LatticePoint;
     QCOMPARE(sampleArrows(f, o).size(), std::size_t(0));
     o.pick = ArrowPick::Strongest;
     const ArrowSamples wide = sampleArrows(f, o);
-    QCOMPARE(wide.size(), std::size_t(2));
-    QVERIFY(std::abs(wide.positions[0].x() - lattice.position(3, 0, 0).x()) < 1e-12);
-    QVERIFY(std::abs(wide.positions[1].x() - lattice.position(5, 0, 0).x()) < 1e-12);
+    const std::vector<Eigen::Vector3i> beside = {{3, 0, 0}, {5, 0, 0}, {3, 4, 0}, {5, 4, 0}};
+    QCOMPARE(positionsOf(wide), beside);
     QVERIFY(wide.vectors[0].x() < 0.0 && wide.vectors[1].x() > 0.0);  // -grad p: off the wall
   }
 

@@ -236,6 +236,13 @@ class TestScanMatcher : public QObject {
         QVERIFY(!c.add(shifted(i % 2 ? 0.02 : 0.0)));
     }
     {
+      // Back and forth between two headings 2e-3 rad apart (beyond the 1e-3 rad spread), the
+      // positions within the spread: no convergence.
+      IterationCycle c = cycle();
+      for (int i = 1; i <= 10; ++i)
+        QVERIFY(!c.add(shifted(i % 2 ? 1e-5 : 0.0, i % 2 ? 2e-3 : 0.0)));
+    }
+    {
       // Steady progress in one direction, however small the steps, never cycles.
       IterationCycle c = cycle();
       double x = 0.0;

@@ -9,6 +9,7 @@
 #include <vtkActor.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
+#include <vtkGlyph3DMapper.h>
 #include <vtkMapper.h>
 #include <vtkNew.h>
 #include <vtkOutputWindow.h>
@@ -27,6 +28,7 @@
 #include "pvgrid/scene/vtk/Camera.h"
 #include "pvgrid/scene/vtk/CloudActor.h"
 #include "pvgrid/scene/vtk/Decorations.h"
+#include "pvgrid/scene/vtk/MapActors.h"
 #include "pvgrid/scene/vtk/SceneBuilder.h"
 
 using namespace pvgrid;
@@ -111,6 +113,27 @@ class TestSceneBuilders : public QObject {
     // `high` reaches z = 1.0 at i = 50, beyond its 5 x 5 points: its highest point (z = 0.54)
     // is darker than the middle, unlike with its own range, where it takes the top colour.
     QVERIFY(std::get<1>(colorAt(polyDataOf(b), 24)) < std::get<1>(expected));
+  }
+
+  void arrowLengthsRunFromHalfToFullFromTheWeakestToTheStrongest() {
+    auto samples = std::make_shared<ArrowSamples>();
+    samples->positions = {{0, 0, 0}, {0.2, 0, 0}};
+    samples->vectors = {{1, 0, 0}, {3, 0, 0}};
+    samples->magnitudes = {1.0, 3.0};
+    samples->spacing = 0.2;
+    ArrowLayer layer;
+    layer.arrows = samples;
+    const LayerProps built = buildArrowActors(layer);
+    auto* actor = vtkActor::SafeDownCast(built.props.at(0));
+    QVERIFY(actor != nullptr);
+    auto* mapper = vtkGlyph3DMapper::SafeDownCast(actor->GetMapper());
+    QVERIFY(mapper != nullptr);
+    // The mapper scales by (m - r0) / (r1 - r0) times the factor, clamped: r0 = 2 * 1 - 3
+    // makes the weakest arrow 0.5 and the strongest 1 times 1.5 spacings.
+    QVERIFY(mapper->GetClamping());
+    QCOMPARE(mapper->GetRange()[0], -1.0);
+    QCOMPARE(mapper->GetRange()[1], 3.0);
+    QVERIFY(std::abs(mapper->GetScaleFactor() - 0.3) < 1e-12);
   }
 
   void automaticArrowSpacingGrowsWithTheMap() {

@@ -51,6 +51,7 @@ LayerProps buildArrowActors(const ArrowLayer& layer) {
   magnitude->SetName("magnitude");
   magnitude->SetNumberOfValues(n);
   double max_magnitude = 0.0;
+  double min_magnitude = std::numeric_limits<double>::infinity();
   LayerProps out;
   for (vtkIdType i = 0; i < n; ++i) {
     const auto k = static_cast<std::size_t>(i);
@@ -60,6 +61,7 @@ LayerProps buildArrowActors(const ArrowLayer& layer) {
     vectors->SetTuple3(i, v.x(), v.y(), v.z());
     magnitude->SetValue(i, static_cast<float>(arrows.magnitudes[k]));
     max_magnitude = std::max(max_magnitude, arrows.magnitudes[k]);
+    min_magnitude = std::min(min_magnitude, arrows.magnitudes[k]);
     out.bounds.extend(p);
   }
   vtkNew<vtkPolyData> poly;
@@ -86,10 +88,12 @@ LayerProps buildArrowActors(const ArrowLayer& layer) {
   mapper->SetScaleArray("magnitude");
   mapper->SetScaleModeToScaleByMagnitude();
   // Lengths from half of max_length (the weakest arrow) to max_length (the strongest): the
-  // glyph mapper maps the magnitude range [-max, max] to [0, 1]. Colour tells the magnitude;
+  // glyph mapper maps the range [2 min - max, max] to [0, 1]. Colour tells the magnitude;
   // arrows proportional to it would shrink the weak ones on a large map to specks.
   mapper->ClampingOn();
-  mapper->SetRange(-coloring.max, coloring.max);
+  const double low =
+      min_magnitude < max_magnitude ? 2.0 * min_magnitude - max_magnitude : -coloring.max;
+  mapper->SetRange(low, coloring.max);
   mapper->SetScaleFactor(max_length);
   mapper->SetLookupTable(buildLookupTable(coloring));
   mapper->SetScalarModeToUsePointFieldData();

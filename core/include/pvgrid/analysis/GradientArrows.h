@@ -24,7 +24,8 @@ enum class ArrowPick {
 
 /// Options of sampleArrows.
 struct ArrowOptions {
-  /// Take every stride-th cell along each axis, starting at cell 0 (>= 1).
+  /// Take every stride-th cell along each axis, starting at cell 0 (>= 1), or with
+  /// ArrowPick::Strongest the strongest cell of each stride^3 block.
   int stride = 2;
   /// When > 0 (metres), overrides stride: stride = max(1, round(target_spacing / spacing)).
   double target_spacing = 0.0;

@@ -44,8 +44,8 @@ struct AnalysisField {
 /// kMaxAnalysisCells.
 AnalysisField analysisFieldOf(const VoxelGrid& grid, const std::optional<double>& clip_z);
 
-/// Options of the gradient arrows: every `stride`-th cell, keeping samples above a share of the
-/// largest magnitude.
+/// Options of the gradient arrows: the strongest cell of each stride^3 block, keeping samples
+/// above a share of the largest magnitude.
 struct GradientArrowLayerOptions {
   /// Spacing of the arrows in cells of the field (>= 1), or 0: autoArrowStride of the field.
   int stride = 0;
@@ -57,7 +57,7 @@ struct GradientArrowLayerOptions {
 /// largest horizontal extent, at least kMinAutoArrowStride cells, so the arrows (1.5 spacings
 /// long at most) stay visible on a 40 m map as on a room.
 int autoArrowStride(const GradientField& field);
-/// The smallest automatic stride (the spacing on rooms up to about 15 m at 5 cm).
+/// The smallest automatic stride (the spacing of maps up to about 17 m across at 5 cm).
 inline constexpr int kMinAutoArrowStride = 3;
 
 /// The core options sampleArrows is called with for these layer options on `field`: the
