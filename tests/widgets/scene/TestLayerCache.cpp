@@ -81,6 +81,14 @@ class TestLayerCache : public QObject {
     QCOMPARE(cache.cloud(clipped).point_count, std::size_t(3));
     QCOMPARE(cache.misses(), std::size_t(2));
     QCOMPARE(cache.hits(), std::size_t(1));
+    // Another colour scale is another layer (the workbench's shared height scale grows while a
+    // registration runs; a cached cloud must not keep the old scale).
+    CloudLayer scaled = layer;
+    scaled.color_range = std::make_pair(-5.0, 5.0);
+    const CloudActor c = cache.cloud(scaled);
+    QVERIFY(c.actor.Get() != a.actor.Get());
+    QCOMPARE(c.coloring.min, -5.0);
+    QCOMPARE(cache.misses(), std::size_t(3));
   }
 
   void leastRecentlyUsedIsEvictedFirst() {

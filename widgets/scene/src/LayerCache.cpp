@@ -23,7 +23,8 @@ bool sameLayer(const VoxelLayer& a, const VoxelLayer& b) {
 
 bool sameLayer(const CloudLayer& a, const CloudLayer& b) {
   return a.cloud == b.cloud && a.color_by == b.color_by && a.color_map == b.color_map &&
-         a.point_size == b.point_size && a.name == b.name && a.max_z == b.max_z;
+         a.point_size == b.point_size && a.name == b.name && a.max_z == b.max_z &&
+         a.color_range == b.color_range;
 }
 
 struct VoxelEntry {
