@@ -13,7 +13,8 @@ pvgrid_add_qtest(NAME test_core_io
           io/TestDatasetReader.cpp io/TestBrokenFiles.cpp
   LIBS pvgrid::core)
 pvgrid_add_qtest(NAME test_core_analysis SOURCES analysis/AnalysisTestMain.cpp analysis/TestDenseVolume.cpp analysis/TestGradient.cpp analysis/TestPathPreview.cpp analysis/TestSlice.cpp analysis/TestSelection.cpp analysis/TestMetrics.cpp LIBS pvgrid::core)
-pvgrid_add_qtest(NAME test_core_mapfile SOURCES map/TestMapFiles.cpp LIBS pvgrid::core)
+pvgrid_add_qtest(NAME test_core_mapfile
+  SOURCES map/MapTestMain.cpp map/TestMapFiles.cpp map/TestOctomapFiles.cpp LIBS pvgrid::core)
 if(PVGRID_WITH_OCTOMAP)
   target_include_directories(test_core_mapfile SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
   target_link_libraries(test_core_mapfile PRIVATE ${OCTOMAP_LIBRARIES})
