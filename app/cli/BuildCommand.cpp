@@ -118,12 +118,8 @@ int runBuild(const ParsedArgs& args) {
   const PoseSource poses = odometryPoseSource(dataset);
   // --filter: the registration session estimates the poses (and builds the map) instead.
   std::unique_ptr<RegistrationSession> session;
-  if (!args.value("filter")) {
-    for (const OptionSpec& o : sessionOptionSpecs()) {
-      if (args.value(o.name))
-        throw InvalidArgument("--" + o.name + " applies only with --filter");
-    }
-  }
+  if (!args.value("filter"))
+    refuseSessionArgs(args);
   if (const auto filter = args.value("filter")) {
     OccupancyOptions session_occupancy = options;
     if (!args.value("mode"))

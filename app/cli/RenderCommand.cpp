@@ -112,10 +112,7 @@ int runRender(const ParsedArgs& args) {
     source.session = registrationOptionsOf(*source.filter, source.occupancy);  // names fail now
     applySessionArgs(args, source.session);
   } else {
-    for (const OptionSpec& o : sessionOptionSpecs()) {
-      if (args.value(o.name))
-        throw InvalidArgument("--" + o.name + " applies only with --filter");
-    }
+    refuseSessionArgs(args);
   }
   const auto stop = args.integer("stop");
 

@@ -45,6 +45,13 @@ void applySessionArgs(const ParsedArgs& args, RegistrationOptions& options) {
   options.validate();
 }
 
+void refuseSessionArgs(const ParsedArgs& args) {
+  for (const OptionSpec& o : sessionOptionSpecs()) {
+    if (args.value(o.name))
+      throw InvalidArgument("--" + o.name + " applies only with --filter");
+  }
+}
+
 std::vector<OptionSpec> sessionOptionSpecs() {
   std::vector<OptionSpec> specs = matcherOptionSpecs();
   const RegistrationOptions defaults;

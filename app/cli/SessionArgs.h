@@ -17,6 +17,10 @@ namespace pvgrid::cli {
 /// of range.
 void applySessionArgs(const ParsedArgs& args, RegistrationOptions& options);
 
+/// Throws InvalidArgument naming the first session option given ("--method applies only with
+/// --filter"): for commands that run a session only with --filter.
+void refuseSessionArgs(const ParsedArgs& args);
+
 /// The option table entries read by applySessionArgs (the matcher's included).
 std::vector<OptionSpec> sessionOptionSpecs();
 

@@ -107,22 +107,22 @@ SceneSpec SideBySideView::cloudScene(int step) const {
 std::optional<std::pair<double, double>> SideBySideView::heightRange() const {
   const int last = session_.completedSteps() - 1;
   const std::shared_ptr<const VoxelGrid> map = last >= 0 ? session_.mapAfter(last) : nullptr;
-  if (map != height_.map.lock() || !map) {
+  if (!map)
+    return std::nullopt;
+  if (map != height_.map.lock()) {
     height_ = {map, std::nullopt};
-    if (map) {
-      double lo = std::numeric_limits<double>::infinity();
-      double hi = -lo;
-      map->forEachCell([&](const VoxelKey& key, float log_odds) {
-        if (log_odds > 0.0f) {
-          const double z = map->centerOf(key).z();
-          lo = std::min(lo, z);
-          hi = std::max(hi, z);
-        }
-      });
-      const double half = 0.5 * map->resolution();
-      if (lo <= hi)
-        height_.z = std::make_pair(lo - half, hi + half);
-    }
+    double lo = std::numeric_limits<double>::infinity();
+    double hi = -lo;
+    map->forEachCell([&](const VoxelKey& key, float log_odds) {
+      if (log_odds > 0.0f) {
+        const double z = map->centerOf(key).z();
+        lo = std::min(lo, z);
+        hi = std::max(hi, z);
+      }
+    });
+    const double half = 0.5 * map->resolution();
+    if (lo <= hi)
+      height_.z = std::make_pair(lo - half, hi + half);
   }
   std::optional<std::pair<double, double>> z = height_.z;
   if (z && max_z_)
