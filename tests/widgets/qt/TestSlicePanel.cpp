@@ -216,6 +216,19 @@ class TestSlicePanel : public QObject {
     QCOMPARE(view_2d_->readoutAt(image.topLeft() - QPointF(2, 2)), QString());
   }
 
+  void colourBarLabelsNeverOverlap() {
+    // 16 px labels: quarters need 4 gaps of 1.15 lines (73.6 px), halves 36.8 px.
+    QCOMPARE(colorBarTicks(200.0, 16.0), (std::vector<double>{0.0, 0.25, 0.5, 0.75, 1.0}));
+    QCOMPARE(colorBarTicks(73.6, 16.0), (std::vector<double>{0.0, 0.25, 0.5, 0.75, 1.0}));
+    QCOMPARE(colorBarTicks(73.5, 16.0), (std::vector<double>{0.0, 0.5, 1.0}));
+    QCOMPARE(colorBarTicks(36.8, 16.0), (std::vector<double>{0.0, 0.5, 1.0}));
+    QCOMPARE(colorBarTicks(36.7, 16.0), (std::vector<double>{0.0, 1.0}));
+    for (double bar = 20.0; bar < 400.0; bar += 7.0) {
+      const std::vector<double> ticks = colorBarTicks(bar, 16.0);
+      QVERIFY(ticks.size() == 2 || (ticks[1] - ticks[0]) * bar >= 16.0);
+    }
+  }
+
   void readoutFollowsTheMouse() {
     const SliceImage& slice = *panel_->currentSlice();
     const auto [known, unknown] = knownAndUnknown(slice);

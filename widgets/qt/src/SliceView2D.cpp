@@ -76,6 +76,16 @@ std::vector<std::pair<double, QString>> ticks(const AxisLabel& label, double len
 
 }  // namespace
 
+std::vector<double> colorBarTicks(double bar_height, double label_height) {
+  // Labels at least a line and a bit apart: quarters, halves, or the two ends.
+  const double gap = 1.15 * label_height;
+  if (bar_height >= 4.0 * gap)
+    return {0.0, 0.25, 0.5, 0.75, 1.0};
+  if (bar_height >= 2.0 * gap)
+    return {0.0, 0.5, 1.0};
+  return {0.0, 1.0};
+}
+
 QRgb slicePixelColor(ColorMapName color_map, float probability, bool unknown) {
   const Rgb c = unknown ? SliceLayer{}.unknown_color : sampleColorMap(color_map, probability);
   return qRgb(toByte(c.r), toByte(c.g), toByte(c.b));
@@ -273,7 +283,7 @@ void SliceView2D::paintColorBar(QPainter& painter, const QRectF& image) const {
   }
   painter.drawRect(bar);
   painter.drawText(QPointF(bar.left(), bar.top() - metrics.descent() - 2), QStringLiteral("p"));
-  for (const double p : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+  for (const double p : colorBarTicks(bar.height(), metrics.height())) {
     const double y = bar.bottom() - p * bar.height();
     painter.drawLine(QPointF(bar.right(), y), QPointF(bar.right() + 3, y));
     painter.drawText(QPointF(bar.right() + 5, y + 0.35 * metrics.ascent()),

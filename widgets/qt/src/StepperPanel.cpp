@@ -37,6 +37,7 @@ StepperPanel::StepperPanel(WorkbenchSession& session, QWidget* parent)
   auto* last_button = makeButton(this, QStyle::SP_MediaSkipForward, tr("Last step (End)"));
   slider_ = new QSlider(Qt::Horizontal, this);
   slider_->setToolTip(tr("Scrub through the registration steps"));
+  slider_->setMinimumWidth(120);  // a narrow window squeezes the other fields first
   label_ = new QLabel(this);
   label_->setMinimumWidth(110);
   speed_ = new QSpinBox(this);

@@ -12,6 +12,7 @@
 
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "pvgrid/analysis/Slice.h"
 #include "pvgrid/scene/ColorMap.h"
@@ -20,6 +21,10 @@ class QLabel;
 class QPainter;
 
 namespace pvgrid::widgets {
+
+/// The p values labelled on a colour bar `bar_height` pixels tall with labels `label_height`
+/// pixels high: 0, 0.25, ..., 1 when they fit without overlapping, else 0, 0.5, 1, else 0 and 1.
+std::vector<double> colorBarTicks(double bar_height, double label_height);
 
 /// Draws one SliceImage, aspect ratio kept (square pixels).
 class SliceView2D : public QWidget {
