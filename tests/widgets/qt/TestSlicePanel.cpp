@@ -12,13 +12,16 @@
 #include <memory>
 #include <set>
 
+#include "SampleDataset.h"
 #include "TestData.h"
 #include "pvgrid/Error.h"
 #include "pvgrid/analysis/DenseVolume.h"
 #include "pvgrid/analysis/Slice.h"
 #include "pvgrid/io/DatasetReader.h"
 #include "pvgrid/map/VoxelGrid.h"
+#include "pvgrid/registration/RegistrationOptions.h"
 #include "pvgrid/scene/MapLayers.h"
+#include "pvgrid/sweep/Cloud.h"
 #include "pvgrid/widgets/SceneView.h"
 #include "pvgrid/widgets/SideBySideView.h"
 #include "pvgrid/widgets/SlicePanel.h"
@@ -358,6 +361,51 @@ class TestSlicePanel : public QObject {
     session_->setMap(map_a_, "a.pvg");
     QVERIFY(panel_->waitForSlice());
     QVERIFY(sameSlice(*panel_->currentSlice(), coreSlice(*map_a_)));
+  }
+
+  void sweepsStartTheSliceAtTheSensorsHeight() {
+    // A session with sweeps: the first horizontal slice goes through the sensor, not the centre.
+    WorkbenchSession session;
+    RegistrationOptions options;
+    options.occupancy.resolution = 0.10;
+    options.evaluate_accuracy = false;
+    options.schedule = {{0.10, 0.50, 30, 4000}};
+    session.setRegistrationOptions(options);
+    SideBySideView views(session);
+    SliceView2D view_2d;
+    SlicePanel panel(session, views, view_2d);
+    session.setDataset(test::sampleDatasetPrefix(2), "box-room");
+    session.runner().waitForFinished();
+    QCoreApplication::processEvents();
+    QVERIFY(panel.waitForSlice());
+    // The plane was placed with the first map (stop 0) and stays when the steps change.
+    const auto sensorHeight = [&](int k) {
+      const Cloud& cloud = *session.stopCloudWorld(k);
+      double sum = 0.0;
+      for (const Eigen::Vector3f& origin : cloud.origins)
+        sum += origin.z();
+      return sum / static_cast<double>(cloud.origins.size());
+    };
+    const double z = sensorHeight(0);
+    // The sample's sensor: mounted at 0.4 m, its optical centre 4 cm out from the tilt axis.
+    QVERIFY(z > 0.39 && z < 0.45);
+    QCOMPARE(panel.planeNormal(), Eigen::Vector3d::UnitZ().eval());
+    QVERIFY(std::abs(panel.planePoint().z() - z) < 1e-9);
+    session.setCurrentStep(1);
+    QVERIFY(panel.waitForSlice());
+    QVERIFY(std::abs(panel.planePoint().z() - z) < 1e-9);
+    const Eigen::Vector3d centre = centreOf(*panel.currentMap());
+    QVERIFY(std::abs(centre.z() - z) > 0.1);  // 0.436 against 0.550 m: not the centre
+    QCOMPARE(panel.planePoint().x(), centre.x());
+    QVERIFY(sameSlice(
+        *panel.currentSlice(),
+        sliceGrid(*panel.currentMap(), SlicePlane{panel.planePoint(), panel.planeNormal()})));
+    // The Z preset returns there; X keeps the centre along x.
+    panel.setAxisPreset(SliceAxis::X);
+    QCOMPARE(panel.planePoint().x(), centre.x());
+    panel.setAxisPreset(SliceAxis::Z);
+    QVERIFY(std::abs(panel.planePoint().z() - sensorHeight(1)) < 1e-9);
+    QVERIFY(panel.waitForSlice());
   }
 
   void slicePlaneTextIsParsedAsByRender() {

@@ -18,6 +18,7 @@
 #include "pvgrid/analysis/DenseVolume.h"
 #include "pvgrid/map/VoxelGrid.h"
 #include "pvgrid/scene/SceneSpec.h"
+#include "pvgrid/sweep/Cloud.h"
 #include "pvgrid/widgets/SceneView.h"
 #include "pvgrid/widgets/SideBySideView.h"
 #include "pvgrid/widgets/SliceComputer.h"
@@ -56,7 +57,9 @@ SlicePanel::SlicePanel(WorkbenchSession& session, SideBySideView& views, SliceVi
   for (int k = 0; k < 3; ++k) {
     auto* button = new QPushButton(tr(names[k]), this);
     button->setCheckable(true);
-    button->setToolTip(tr("Slice normal to %1 through the centre of the map").arg(names[k]));
+    button->setToolTip(
+        tr("Slice normal to %1 through the centre of the map (z: at the sensor's height)")
+            .arg(names[k]));
     presets_->addButton(button, k);
     axes->addWidget(button);
   }
@@ -125,9 +128,25 @@ void SlicePanel::setPlane(const Eigen::Vector3d& point, const Eigen::Vector3d& n
 void SlicePanel::setAxisPreset(SliceAxis axis) {
   normal_ = Eigen::Vector3d::Unit(static_cast<int>(axis));
   if (!bounds_.isEmpty())
-    point_ = 0.5 * (bounds_.min + bounds_.max);
+    point_ = defaultPoint();
   has_plane_ = true;
   applyPlane(false);
+}
+
+Eigen::Vector3d SlicePanel::defaultPoint() const {
+  if (bounds_.isEmpty())
+    return point_;
+  Eigen::Vector3d point = 0.5 * (bounds_.min + bounds_.max);
+  const std::shared_ptr<const Cloud> cloud = session_.stopCloudWorld(session_.currentStep());
+  if (!cloud || cloud->origins.empty())
+    return point;
+  double z = 0.0;
+  for (const Eigen::Vector3f& origin : cloud->origins)
+    z += origin.z();
+  z /= static_cast<double>(cloud->origins.size());
+  if (z >= bounds_.min.z() && z <= bounds_.max.z())
+    point.z() = z;
+  return point;
 }
 
 void SlicePanel::setOffset(double metres) {
@@ -199,8 +218,8 @@ void SlicePanel::followMap() {
   const auto [lo, hi] = offsetRange();
   const bool cuts = offset() >= lo && offset() <= hi;
   if (!bounds_.isEmpty() && (!has_plane_ || (new_source_ && !cuts))) {
-    // A first map, or a new one the old plane misses: horizontal through its centre.
-    point_ = 0.5 * (bounds_.min + bounds_.max);
+    // A first map, or a new one the old plane misses: horizontal, at the sensor's height.
+    point_ = defaultPoint();
     normal_ = Eigen::Vector3d::UnitZ();
     has_plane_ = true;
   }

@@ -47,8 +47,12 @@ class SlicePanel : public QWidget {
   /// Entry point: slices on the plane through `point` with `normal` (any length > 0; a zero or
   /// non-finite normal is ignored).
   void setPlane(const Eigen::Vector3d& point, const Eigen::Vector3d& normal);
-  /// Entry point: the plane normal to `axis` through the centre of the map's bounds.
+  /// Entry point: the plane normal to `axis` through defaultPoint().
   void setAxisPreset(SliceAxis axis);
+  /// The point that a first map's plane and the presets go through: the centre of the map's
+  /// bounds, raised or lowered to the current stop's sensor height when sweeps are open and that
+  /// height lies within the bounds (a horizontal slice is then the floor plan the laser sees).
+  Eigen::Vector3d defaultPoint() const;
   /// Entry point: moves the plane along its normal to `metres` = normal . point (clamped to the
   /// map's bounds, offsetRange()); the point keeps its position within the plane.
   void setOffset(double metres);
