@@ -391,6 +391,46 @@ class TestVoxelScene : public QObject {
     QVERIFY(!summary.scalar_bar);
   }
 
+  void aNarrowViewKeepsTheScalarBarsLabelsAndTheDataApart() {
+    // 200 px wide, as each half of a 400 px side-by-side picture: the labels right of the bar
+    // ("0.50", "1.00") used to run off the edge, and the bar then moved onto the data.
+    SceneSpec scene;
+    VoxelLayer layer;
+    layer.grid = gridWith(cube({0, 0, 0}, 6), 0.9);
+    scene.voxels.push_back(layer);
+    scene.camera = CameraPreset::Top;
+    scene.show_axes = false;
+    RenderOptions options;
+    options.width = 200;
+    options.height = 150;
+    const RgbImage image = renderImage({scene}, options);
+    const auto isBackground = [&](int x, int y) {
+      const std::uint8_t* c = image.at(x, y);
+      return int(c[0]) + int(c[1]) + int(c[2]) == 3 * 255;
+    };
+    for (int y = 0; y < image.height; ++y) {
+      QVERIFY2(isBackground(image.width - 1, y), qPrintable(QString("label at row %1").arg(y)));
+      QVERIFY(isBackground(image.width - 2, y));
+    }
+    // The bar stands left of the labels; the cube's pixels stay left of the bar.
+    const SceneBuilder builder;
+    vtkNew<vtkRenderer> renderer;
+    const SceneSummary summary = builder.populate(*renderer, scene, 200, 150);
+    QVERIFY(summary.scalar_bar_share > 0.16);
+    const int bar_left = static_cast<int>((1.0 - summary.scalar_bar_share) * image.width);
+    int data_right = 0;
+    for (int y = 0; y < image.height; ++y) {
+      for (int x = 0; x < bar_left; ++x) {
+        if (!isBackground(x, y))
+          data_right = std::max(data_right, x);
+      }
+    }
+    QVERIFY2(data_right < bar_left, qPrintable(QString("%1 %2").arg(data_right).arg(bar_left)));
+    // A wide view keeps the usual 16 %.
+    vtkNew<vtkRenderer> wide;
+    QCOMPARE(builder.populate(*wide, scene, 800, 600).scalar_bar_share, 0.16);
+  }
+
   void renderedVoxelsShowTheirColourFromAbove() {
     SceneSpec scene;
     VoxelLayer layer;

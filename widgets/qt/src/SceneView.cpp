@@ -32,7 +32,7 @@ struct SceneView::Private {
   /// What the camera is fitted to (the bounds, and the origin with axes) and whether a scalar
   /// bar takes the right of the view (SceneSummary).
   Aabb view_box;
-  bool scalar_bar = false;
+  double scalar_bar_share = 0.0;
   /// The last fit, redone when the view is resized until the user moves the camera.
   CameraPreset fit_preset = CameraPreset::Iso;
   Aabb fit_box;
@@ -112,7 +112,7 @@ void SceneView::showScene(const SceneSpec& spec, bool refit) {
   points_ = summary.points;
   d_->bounds = summary.bounds;
   d_->view_box = summary.view_box;
-  d_->scalar_bar = summary.scalar_bar;
+  d_->scalar_bar_share = summary.scalar_bar_share;
   // A scene without data (a map file alone leaves the cloud view empty) never moves the camera,
   // which linked views share.
   if ((fitted_ && !refit) || summary.bounds.isEmpty()) {
@@ -183,7 +183,7 @@ void SceneView::fitCameraTo(CameraPreset preset, const Aabb& bounds) {
       static_cast<double>(std::max(1, d_->widget->width())) / std::max(1, d_->widget->height());
   // As the scene builder fits: the scalar bar's part of the view is kept free.
   fitSceneCamera(*d_->renderer->GetActiveCamera(), viewDirection(preset), viewUp(preset), bounds,
-                 aspect, d_->scalar_bar, false);
+                 aspect, d_->scalar_bar_share, false);
   d_->renderer->ResetCameraClippingRange();
   render();
   emit cameraInteraction();

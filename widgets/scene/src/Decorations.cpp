@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <iomanip>
 #include <sstream>
 
@@ -55,12 +57,45 @@ Rgb backgroundColor(Background background) {
   return background == Background::White ? Rgb{1.0, 1.0, 1.0} : Rgb{0.11, 0.12, 0.14};
 }
 
+namespace {
+
+/// The bar's label format: whole numbers for categories, two decimals otherwise.
+const char* labelFormat(const ScalarColoring& coloring) {
+  return coloring.categories > 1 ? "%.0f" : "%.2f";
+}
+
+/// The top of the bar's value range (the last category's index for categories).
+double barMax(const ScalarColoring& coloring) {
+  return coloring.categories > 1 ? coloring.categories - 1 : coloring.max;
+}
+
+}  // namespace
+
+double scalarBarLeft(const ScalarColoring& coloring, int font_size, int viewport_width) {
+  double x = 0.88;
+  if (viewport_width <= 0)
+    return x;
+  // Move left until the title (centred over the bar) and the labels (right of the bar, about
+  // 0.6 font sizes per character) end inside the viewport.
+  const double width = static_cast<double>(viewport_width);
+  const double title = 0.6 * font_size * static_cast<double>(coloring.title.size()) / width;
+  std::size_t label_chars = 0;
+  for (const double value : {coloring.min, barMax(coloring)}) {
+    char text[64];
+    std::snprintf(text, sizeof text, labelFormat(coloring), value);
+    label_chars = std::max(label_chars, std::strlen(text));
+  }
+  const double bar_width = 0.1 * 0.25;  // the bar's width (0.1) times its bar ratio
+  const double labels = (0.6 * font_size * static_cast<double>(label_chars) + 8.0) / width;
+  return std::max(0.6, std::min({x, 0.99 - 0.05 - 0.5 * title, 0.99 - bar_width - labels}));
+}
+
 vtkSmartPointer<vtkProp> buildScalarBar(const ScalarColoring& coloring, Background background,
                                         int font_size, int viewport_width) {
   vtkNew<vtkLookupTable> table;
   const int entries = coloring.categories > 1 ? coloring.categories : 256;
   table->SetNumberOfTableValues(entries);
-  const double max = coloring.categories > 1 ? coloring.categories - 1 : coloring.max;
+  const double max = barMax(coloring);
   table->SetRange(coloring.min, max > coloring.min ? max : coloring.min + 1.0);
   for (int i = 0; i < entries; ++i) {
     const double t = entries > 1 ? static_cast<double>(i) / (entries - 1) : 0.0;
@@ -74,21 +109,15 @@ vtkSmartPointer<vtkProp> buildScalarBar(const ScalarColoring& coloring, Backgrou
   bar->SetTitle(coloring.title.c_str());
   bar->SetOrientationToVertical();
   bar->SetNumberOfLabels(coloring.categories > 1 ? std::min(coloring.categories, 6) : 5);
-  bar->SetLabelFormat(coloring.categories > 1 ? "%.0f" : "%.2f");
+  bar->SetLabelFormat(labelFormat(coloring));
   bar->SetMaximumNumberOfColors(entries);
   bar->UnconstrainedFontSizeOn();
   bar->SetBarRatio(0.25);
-  // Room between the title and the top label, so that a title's descenders ("p") stay clear.
-  bar->SetVerticalTitleSeparation(std::max(2, font_size / 3));
+  // Room between the title and the bar: the top label is centred on the bar's end, so half a
+  // label's height lies above it, and a title's descenders ("p") must stay clear of that.
+  bar->SetVerticalTitleSeparation(2 + (3 * font_size) / 5);
   bar->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-  // The title is centred over the bar: in a narrow viewport move the bar left until a title of
-  // this many characters (about 0.6 font sizes each) ends inside the viewport.
-  double x = 0.88;
-  if (viewport_width > 0) {
-    const double title = 0.6 * font_size * static_cast<double>(coloring.title.size()) /
-                         static_cast<double>(viewport_width);
-    x = std::max(0.6, std::min(x, 0.99 - 0.05 - 0.5 * title));
-  }
+  const double x = scalarBarLeft(coloring, font_size, viewport_width);
   bar->GetPositionCoordinate()->SetValue(x, 0.12);
   bar->SetWidth(0.1);
   bar->SetHeight(0.76);

@@ -17,9 +17,6 @@
 namespace pvgrid {
 namespace {
 
-/// Share of the viewport width kept free for the scalar bar.
-constexpr double kScalarBarShare = 0.16;
-
 /// Metric bounds of the grid's observed cells, cut at the layer's height limit.
 Aabb voxelBounds(const VoxelLayer& layer) {
   if (!layer.grid)
@@ -172,21 +169,23 @@ SceneSummary SceneBuilder::populate(vtkRenderer& renderer, const SceneSpec& spec
       static_cast<double>(std::max(1, viewport_width)) / std::max(1, viewport_height);
   const Eigen::Vector3d direction = spec.view ? spec.view->direction : viewDirection(spec.camera);
   const Eigen::Vector3d up = spec.view ? spec.view->up : viewUp(spec.camera);
-  fitSceneCamera(*renderer.GetActiveCamera(), direction, up, view_box, aspect, have_bar,
-                 spec.parallel_projection);
-  summary.view_box = view_box;
   summary.scalar_bar = have_bar;
+  summary.scalar_bar_share =
+      have_bar ? scalarBarShare(scalarBarLeft(*bar, font_size, viewport_width)) : 0.0;
+  fitSceneCamera(*renderer.GetActiveCamera(), direction, up, view_box, aspect,
+                 summary.scalar_bar_share, spec.parallel_projection);
+  summary.view_box = view_box;
   renderer.ResetCameraClippingRange();
   return summary;
 }
 
 void fitSceneCamera(vtkCamera& camera, const Eigen::Vector3d& direction, const Eigen::Vector3d& up,
-                    const Aabb& box, double aspect, bool scalar_bar, bool parallel) {
-  if (scalar_bar) {
-    // The scalar bar takes the right 16 % of the viewport: fit the data into the rest and
+                    const Aabb& box, double aspect, double scalar_bar_share, bool parallel) {
+  if (scalar_bar_share > 0.0) {
+    // The scalar bar takes the right part of the viewport: fit the data into the rest and
     // move the picture's centre left by as much.
-    fitCameraAlong(camera, direction, up, box, aspect * (1.0 - kScalarBarShare), parallel);
-    camera.SetWindowCenter(kScalarBarShare, 0.0);
+    fitCameraAlong(camera, direction, up, box, aspect * (1.0 - scalar_bar_share), parallel);
+    camera.SetWindowCenter(scalar_bar_share, 0.0);
   } else {
     fitCameraAlong(camera, direction, up, box, aspect, parallel);
     camera.SetWindowCenter(0.0, 0.0);

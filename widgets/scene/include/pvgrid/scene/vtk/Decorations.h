@@ -2,6 +2,7 @@
 /// \file Decorations.h
 /// The parts of a picture around the data: scalar bar, world axes with their scale, title.
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -20,9 +21,16 @@ Rgb foregroundColor(Background background);
 Rgb backgroundColor(Background background);
 
 /// A vertical scalar bar at the right edge of the viewport for `coloring`; `font_size` in pixels.
-/// Given the viewport width (pixels), the bar moves left as far as its title needs.
+/// Given the viewport width (pixels), the bar moves left as far as its title and labels need.
 vtkSmartPointer<vtkProp> buildScalarBar(const ScalarColoring& coloring, Background background,
                                         int font_size, int viewport_width = 0);
+/// Where buildScalarBar puts the bar's left edge, as a share of the viewport width: 0.88, or
+/// further left (not below 0.6) in a viewport too narrow for its title or labels.
+double scalarBarLeft(const ScalarColoring& coloring, int font_size, int viewport_width);
+/// The share of the viewport width, from the right, that a bar at `left` keeps free of data.
+inline double scalarBarShare(double left) {
+  return std::max(0.16, 1.04 - left);
+}
 
 /// A round axis length for data of largest extent `extent`: 1, 2 or 5 times a power of ten,
 /// about a fifth of the extent.

@@ -28,13 +28,16 @@ struct SceneSummary {
   Aabb view_box;
   /// True when a scalar bar takes the right part of the viewport.
   bool scalar_bar = false;
+  /// The share of the viewport's width that the bar keeps free of data, from the right (0.16,
+  /// more in a narrow viewport; 0 without a bar).
+  double scalar_bar_share = 0.0;
 };
 
 /// Fits `camera` to `box` as SceneBuilder::populate does: looking along `direction` with `up`
 /// (the preset's, or a view of its own), for a viewport of width / height `aspect`; with
-/// `scalar_bar` the data is fitted into the part of the viewport left of the bar.
+/// `scalar_bar_share` > 0 the data is fitted into the part of the viewport left of the bar.
 void fitSceneCamera(vtkCamera& camera, const Eigen::Vector3d& direction, const Eigen::Vector3d& up,
-                    const Aabb& box, double aspect, bool scalar_bar, bool parallel);
+                    const Aabb& box, double aspect, double scalar_bar_share, bool parallel);
 
 /// Assembles one viewport's props from the builders.
 class SceneBuilder {
