@@ -9,6 +9,7 @@ add_library(pvgrid_core
   src/io/DatasetReader.cpp
   src/io/FileBytes.cpp
   src/io/JsonSupport.cpp
+  src/io/NumberText.cpp
   src/io/PointCloudFile.cpp
   src/io/PointCloudHeaders.cpp
   src/io/SceneJson.cpp

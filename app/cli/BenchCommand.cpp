@@ -78,12 +78,18 @@ nlohmann::ordered_json caseJson(const bench::BenchCase& c, const std::string& in
   return j;
 }
 
-void printCaseRow(const bench::BenchCase& c) {
-  std::printf("%6.3f %3d %10.1f %11.1f %8.1f %8.1f %9.7f %10zu %10zu %6.3f\n", c.resolution,
+void printCaseRow(const bench::BenchCase& c, bool rss) {
+  std::printf("%6.3f %3d %10.1f %11.1f %8.1f %8.1f %9.7f %10zu %10zu %6.3f", c.resolution,
               c.threads, c.pvgrid_ms, c.octomap_ms, c.octomap_ms / c.pvgrid_ms,
               c.octomap_cpu_ms / c.pvgrid_cpu_ms, c.agreement(), c.pvgrid_occupied,
               c.octomap_occupied,
               static_cast<double>(c.pvgrid_bytes) / static_cast<double>(c.octomap_bytes));
+  if (rss) {
+    const double mb = 1024.0 * 1024.0;
+    std::printf(" %9.1f %9.1f", static_cast<double>(c.pvgrid_peak_rss) / mb,
+                static_cast<double>(c.octomap_peak_rss) / mb);
+  }
+  std::printf("\n");
   std::fflush(stdout);
 }
 
@@ -149,14 +155,15 @@ int runBench(const ParsedArgs& args) {
                 input_path.c_str(), input.clouds.size(), input.points(), run.runs);
     std::printf(
         "   res thr  pvgrid_ms  octomap_ms  speedup  cpu_x    agreement   pv_occ     "
-        "om_occ   mem_x\n");
+        "om_occ   mem_x%s\n",
+        run.measure_rss ? "  pv_rss_MB om_rss_MB" : "");
   }
   for (double resolution : resolutions) {
     for (const bench::BenchCase& c : bench::benchAgainstOctomap(input, resolution, threads, run)) {
       if (json) {
         std::cout << caseJson(c, input_path).dump() << "\n" << std::flush;
       } else {
-        printCaseRow(c);
+        printCaseRow(c, run.measure_rss);
       }
     }
   }
@@ -189,15 +196,16 @@ Command benchCommand() {
       "null. core_scaling: how many cores' worth of CPU that many threads of a compute loop\n"
       "got around the case's runs (2 = two idle cores; near 1 on a busy or throttled machine,\n"
       "when a two-thread time says nothing about scaling).";
-  c.options = {{"against", "octomap", "the reference implementation (only octomap)"},
-               {"resolution", "R", "cell edge(s) in metres; repeatable, comma-separated"},
-               {"threads", "N", "pvgrid worker threads; repeatable, comma-separated (default 1)"},
-               {"runs", "N", "timed runs per side after a warm-up (default 5)"},
-               {"octomap-runs", "N", "timed OctoMap runs (default: as --runs)"},
-               {"max-range", "M", "cut beams longer than M metres on both sides"},
-               {"origin", "X,Y,Z", "sensor position of a single cloud (default 0,0,0)"},
-               {"measure-rss", "", "also build each map in a child process, report peak RSS"},
-               {"json", "", "print one JSON object per case"}};
+  c.options = {
+      {"against", "octomap", "the reference implementation (only octomap)"},
+      {"resolution", "R", "cell edge(s) in metres; repeatable, comma-separated", true},
+      {"threads", "N", "pvgrid worker threads; repeatable, comma-separated (default 1)", true},
+      {"runs", "N", "timed runs per side after a warm-up (default 5)"},
+      {"octomap-runs", "N", "timed OctoMap runs (default: as --runs)"},
+      {"max-range", "M", "cut beams longer than M metres on both sides"},
+      {"origin", "X,Y,Z", "sensor position of a single cloud (default 0,0,0)"},
+      {"measure-rss", "", "also build each map in a child process, report peak RSS"},
+      {"json", "", "print one JSON object per case"}};
   c.min_positional = 1;
   c.max_positional = 1;
   c.run = runBench;

@@ -19,6 +19,7 @@
 #include "SessionJson.h"
 #include "TerminalProgress.h"
 #include "pvgrid/Error.h"
+#include "pvgrid/io/AtomicFile.h"
 #include "pvgrid/io/DatasetReader.h"
 #include "pvgrid/map/MapFile.h"
 #include "pvgrid/map/OctomapFile.h"
@@ -103,9 +104,7 @@ int runBuild(const ParsedArgs& args) {
   const std::string format = requireMapFormat(out, "--out");
   if (format != "pvg" && !octomapSupported())
     throw InvalidArgument("--out: this pvgrid was built without OctoMap; write a .pvg");
-  const std::filesystem::path out_dir = std::filesystem::absolute(out).parent_path();
-  if (!std::filesystem::is_directory(out_dir))
-    throw FileError(out, "write", "the folder " + out_dir.string() + " does not exist");
+  checkWritableFile(out);  // before the (possibly long) integration
   const OccupancyOptions options = occupancyOptionsOf(args);
   const bool json = args.has("json");
 

@@ -13,6 +13,7 @@
 #include <system_error>
 
 #include "pvgrid/Error.h"
+#include "pvgrid/io/NumberText.h"
 
 namespace pvgrid::cli {
 namespace {
@@ -23,17 +24,6 @@ const OptionSpec* findOption(const Command& command, const std::string& name) {
       return &option;
   }
   return nullptr;
-}
-
-double toNumber(const std::string& text, const std::string& what) {
-  errno = 0;
-  char* end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE ||
-      !std::isfinite(value)) {
-    throw InvalidArgument(what + ": expected a number, found '" + text + "'");
-  }
-  return value;
 }
 
 }  // namespace
@@ -58,7 +48,7 @@ std::optional<double> ParsedArgs::number(const std::string& name) const {
   const auto text = value(name);
   if (!text)
     return std::nullopt;
-  return toNumber(*text, "--" + name);
+  return parseDecimal(*text, "--" + name);
 }
 
 std::optional<long long> ParsedArgs::integer(const std::string& name) const {
@@ -69,21 +59,14 @@ std::optional<long long> ParsedArgs::integer(const std::string& name) const {
   long long exact = 0;
   const char* first = text->data();
   const char* last = first + text->size();
-  const auto [end, error] =
-      std::from_chars(first + (!text->empty() && text->front() == '+' ? 1 : 0), last, exact);
+  if (first != last && *first == '+' && last - first > 1 && first[1] != '-')
+    ++first;
+  const auto [end, error] = std::from_chars(first, last, exact);
   if (!text->empty() && end == last && error == std::errc())
     return exact;
-  if (end == last && error == std::errc::result_out_of_range) {
-    throw InvalidArgument("--" + name + ": expected an integer from " +
-                          std::to_string(std::numeric_limits<long long>::min()) + " to " +
-                          std::to_string(std::numeric_limits<long long>::max()) + ", found '" +
-                          *text + "'");
-  }
-  const auto v = number(name);  // 1e3 and the like
-  if (std::floor(*v) != *v || std::fabs(*v) > 9007199254740992.0) {
-    throw InvalidArgument("--" + name + ": expected an integer, found '" + *text + "'");
-  }
-  return static_cast<long long>(*v);
+  if (end == last && error == std::errc::result_out_of_range)
+    throw InvalidArgument("--" + name + ": '" + *text + "' is too large a whole number");
+  throw InvalidArgument("--" + name + ": expected a whole number, found '" + *text + "'");
 }
 
 ParsedArgs parseArguments(const Command& command, const std::vector<std::string>& args) {
@@ -121,18 +104,35 @@ ParsedArgs parseArguments(const Command& command, const std::vector<std::string>
       parsed.flags.push_back(name);
       continue;
     }
+    std::string value;
     if (inline_value) {
-      parsed.values[name] = *inline_value;
+      value = *inline_value;
     } else if (i + 1 < args.size()) {
-      parsed.values[name] = args[++i];
+      value = args[++i];
     } else {
       throw InvalidArgument("option '--" + name + "' needs a value " + option->value_name);
     }
-    parsed.all_values[name].push_back(parsed.values[name]);
+    if (!option->repeatable && parsed.values.count(name)) {
+      throw InvalidArgument("option '--" + name + "' is given twice ('" + parsed.values[name] +
+                            "', '" + value + "'); give it once");
+    }
+    parsed.values[name] = value;
+    parsed.all_values[name].push_back(value);
   }
   const int n = static_cast<int>(parsed.positional.size());
   if (n < command.min_positional || (command.max_positional >= 0 && n > command.max_positional)) {
-    throw InvalidArgument("usage: pvgrid " + command.name + " " + command.usage);
+    // The usage's leading words name the positionals ("SOURCE TARGET [--init T] ...").
+    std::istringstream words(command.usage);
+    std::string expected;
+    for (std::string word; words >> word && word[0] != '-' && word[0] != '[';)
+      expected += (expected.empty() ? "" : " ") + word;
+    if (expected.empty())
+      expected = "no arguments besides its options";
+    std::string found = n == 0 ? "none" : "'" + parsed.positional.front() + "'";
+    for (int k = 1; k < n; ++k)
+      found += ", '" + parsed.positional[static_cast<std::size_t>(k)] + "'";
+    throw InvalidArgument("pvgrid " + command.name + " takes " + expected + ", found " + found +
+                          " (see pvgrid " + command.name + " --help)");
   }
   return parsed;
 }
@@ -166,36 +166,6 @@ std::string lowerExtension(const std::string& path) {
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext;
-}
-
-std::vector<std::string> splitCommaList(const std::string& text, const std::string& what) {
-  std::vector<std::string> items;
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t comma = text.find(',', start);
-    const std::string item =
-        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    if (item.empty()) {
-      throw InvalidArgument(
-          what + ": expected a comma-separated list without empty items, found '" + text + "'");
-    }
-    items.push_back(item);
-    if (comma == std::string::npos)
-      return items;
-    start = comma + 1;
-  }
-}
-
-std::vector<double> parseNumberList(const std::string& text, std::size_t count,
-                                    const std::string& what) {
-  std::vector<double> numbers;
-  for (const std::string& item : splitCommaList(text, what))
-    numbers.push_back(toNumber(item, what));
-  if (numbers.size() != count) {
-    throw InvalidArgument(what + ": expected " + std::to_string(count) +
-                          " comma-separated numbers, found '" + text + "'");
-  }
-  return numbers;
 }
 
 }  // namespace pvgrid::cli

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "pvgrid/io/NumberText.h"
+
 namespace pvgrid::cli {
 
 /// One option a subcommand accepts.
@@ -19,6 +21,9 @@ struct OptionSpec {
   std::string value_name;
   /// One line of help.
   std::string help;
+  /// True when the option may be given more than once (valuesOf() has every value); any other
+  /// option given twice is refused, so that a script's mistake never passes silently.
+  bool repeatable = false;
 };
 
 /// The parsed command line of one subcommand.
@@ -26,7 +31,7 @@ class ParsedArgs {
  public:
   /// Positional arguments in order.
   std::vector<std::string> positional;
-  /// Values of options that take one (last occurrence wins).
+  /// Values of options that take one (the last, for a repeatable option).
   std::map<std::string, std::string> values;
   /// Flags that were given.
   std::vector<std::string> flags;
@@ -39,9 +44,11 @@ class ParsedArgs {
   std::optional<std::string> value(const std::string& name) const;
   /// All values of option `name` in order (empty when not given).
   std::vector<std::string> valuesOf(const std::string& name) const;
-  /// The value of option `name` as a double; throws InvalidArgument naming the option.
+  /// The value of option `name` as a decimal number ("0.05", "-2", "1e-3"; not hexadecimal,
+  /// infinite or NaN); throws InvalidArgument naming the option.
   std::optional<double> number(const std::string& name) const;
-  /// The value of option `name` as an integer; throws InvalidArgument naming the option.
+  /// The value of option `name` as a whole number, read exactly: digits with an optional sign
+  /// ("12", "-3"; not "1.0", "1e3" or "0x1"); throws InvalidArgument naming the option.
   std::optional<long long> integer(const std::string& name) const;
 };
 
@@ -66,7 +73,8 @@ struct Command {
 };
 
 /// Parses `args` (without the program and command names) against `command`'s options.
-/// Throws InvalidArgument for unknown options, missing values or wrong positional counts.
+/// Throws InvalidArgument for unknown options, missing values, an option that is not repeatable
+/// given twice, or wrong positional counts.
 ParsedArgs parseArguments(const Command& command, const std::vector<std::string>& args);
 
 /// The help text of one command.
@@ -75,12 +83,8 @@ std::string commandHelp(const Command& command);
 /// The extension of `path` in lower case, with its dot (".png"; empty when there is none).
 std::string lowerExtension(const std::string& path);
 
-/// The items of a comma-separated option value; throws InvalidArgument naming `what` when an
-/// item is empty ("0.2,,0.3", a trailing comma) or there is none.
-std::vector<std::string> splitCommaList(const std::string& text, const std::string& what);
-
-/// Parses "A,B,C" into numbers; throws InvalidArgument naming `what` unless there are `count`.
-std::vector<double> parseNumberList(const std::string& text, std::size_t count,
-                                    const std::string& what);
+/// Option values are read with core's number parsing (pvgrid/io/NumberText.h).
+using pvgrid::parseNumberList;
+using pvgrid::splitCommaList;
 
 }  // namespace pvgrid::cli

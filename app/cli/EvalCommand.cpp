@@ -12,6 +12,7 @@
 #include "SessionJson.h"
 #include "TerminalProgress.h"
 #include "pvgrid/Error.h"
+#include "pvgrid/io/AtomicFile.h"
 #include "pvgrid/io/DatasetReader.h"
 #include "pvgrid/scene/Report.h"
 
@@ -19,7 +20,14 @@ namespace pvgrid::cli {
 namespace {
 
 std::vector<std::string> filterList(const std::string& text) {
-  return splitCommaList(text, "--filters (such as rbf,brf)");
+  std::vector<std::string> filters = splitCommaList(text, "--filters (such as rbf,brf)");
+  for (std::size_t i = 0; i < filters.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (filters[i] == filters[j])
+        throw InvalidArgument("--filters names '" + filters[i] + "' twice, in '" + text + "'");
+    }
+  }
+  return filters;
 }
 
 int runEval(const ParsedArgs& args) {
@@ -27,6 +35,7 @@ int runEval(const ParsedArgs& args) {
   const auto dir = args.value("report");
   if (!dir)
     throw InvalidArgument("missing --report DIR (see pvgrid eval --help)");
+  checkWritableFolder(*dir);  // before the registrations
   const std::vector<std::string> filters =
       filterList(args.value("filters").value_or("rbf,brf,odometry,matching"));
   OccupancyOptions occupancy = RegistrationOptions::defaultOccupancy();

@@ -18,6 +18,7 @@
 #include "MapInput.h"
 #include "TerminalProgress.h"
 #include "pvgrid/Error.h"
+#include "pvgrid/io/AtomicFile.h"
 #include "pvgrid/scene/Export.h"
 #include "pvgrid/scene/ExportFiles.h"
 
@@ -65,9 +66,29 @@ ExportPlan planOf(const ParsedArgs& args) {
     throw InvalidArgument(
         "pvgrid export needs at least one output: --mesh, --volume, --cloud, --map or --cells");
   }
-  for (const auto* out : {&plan.mesh, &plan.volume, &plan.cloud, &plan.map, &plan.cells}) {
-    if (*out && out->value().empty())
-      throw InvalidArgument("an output file name is empty");
+  // Every output is checked before anything is written: a bad last name never leaves the
+  // first files written (or replaced) and the rest missing.
+  std::vector<std::pair<std::string, std::string>> outputs;
+  for (const auto& [option, out] :
+       std::initializer_list<std::pair<const char*, const std::optional<std::string>*>>{
+           {"--mesh", &plan.mesh},
+           {"--volume", &plan.volume},
+           {"--cloud", &plan.cloud},
+           {"--map", &plan.map},
+           {"--cells", &plan.cells}}) {
+    if (!*out)
+      continue;
+    if (out->value().empty())
+      throw InvalidArgument(std::string(option) + ": the output file name is empty");
+    for (const auto& [other_option, other] : outputs) {
+      if (std::filesystem::absolute(other).lexically_normal() ==
+          std::filesystem::absolute(out->value()).lexically_normal()) {
+        throw InvalidArgument(other_option + " and " + option + " name the same file '" +
+                              out->value() + "'");
+      }
+    }
+    checkWritableFile(out->value());
+    outputs.emplace_back(option, out->value());
   }
   if (plan.mesh)
     (void)meshFormatOfPath(*plan.mesh);
@@ -187,7 +208,8 @@ Command exportCommand() {
   c.summary = "write an input's map as meshes, a ParaView volume, clouds, map files or cell lists";
   c.usage =
       "INPUT [--mesh FILE [--iso P]] [--threshold P_MIN:P_MAX] [--volume FILE.vti] "
-      "[--cloud FILE] [--map FILE] [--cells FILE.csv] [--resolution R] [--mode crisp|relaxed]";
+      "[--cloud FILE] [--map FILE] [--cells FILE.csv] [--resolution R] [--mode crisp|relaxed] "
+      "[--colormap NAME]";
   c.description =
       "INPUT is a map file (.pvg, .bt, .ot) or anything 'pvgrid info' reads; from a dataset the\n"
       "map is built first: crisp (or --mode relaxed) integration of every stop at its odometry\n"

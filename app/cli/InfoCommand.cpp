@@ -143,7 +143,8 @@ Command infoCommand() {
       "A map file (.pvg, .bt, .ot) is described instead: with --json the keys path, kind\n"
       "(\"map\"), format (pvg, bt, ot), resolution, occupied, free, observed, bytes (grid\n"
       "memory), file_bytes, blocks, bounds {min, max} (metres, cell corners) or null,\n"
-      "cell_bounds, sweeps and options (the occupancy options).";
+      "cell_bounds, sweeps, options (the occupancy options) and options_stored (true for .pvg;\n"
+      "OctoMap files store no options).";
   c.options = {{"json", "", "print one JSON object instead of text"}};
   c.min_positional = 1;
   c.max_positional = 1;

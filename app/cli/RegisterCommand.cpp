@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -27,6 +28,8 @@ namespace {
 struct Input {
   Cloud cloud;
   Pose pose;
+  /// A 3DTK scan without its .pose file: `pose` is the identity, not a recorded pose.
+  std::optional<std::string> missing_pose;
 };
 
 /// A 3DTK scanNNN.3d file (with its .pose when present), or stop 0 of any other input.
@@ -38,6 +41,8 @@ Input loadInput(const std::string& path) {
     std::error_code ec;
     if (std::filesystem::is_regular_file(pose, ec))
       input.pose = readThreeDtkPose(pose.string());
+    else
+      input.missing_pose = pose.string();
     return input;
   }
   const Dataset dataset = loadDataset(path);
@@ -142,6 +147,15 @@ int runRegister(const ParsedArgs& args) {
   const Input source = loadInput(args.positional[0]);
   const Input target = loadInput(args.positional[1]);
   const auto init = args.value("init");
+  if (!init) {
+    for (const Input* input : {&source, &target}) {
+      if (input->missing_pose) {
+        std::cerr << "pvgrid: note: " << *input->missing_pose
+                  << " does not exist: that scan's pose is taken as the identity for the guess "
+                     "(--init gives one)\n";
+      }
+    }
+  }
   const Pose guess = init ? parseInit(*init) : Pose::between(target.pose, source.pose);
   const MatchResult result = matchClouds(source.cloud, target.cloud, guess, options);
   if (args.has("json")) {

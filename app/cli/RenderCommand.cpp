@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <iomanip>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -19,7 +20,9 @@
 #include "SessionJson.h"
 #include "TerminalProgress.h"
 #include "pvgrid/Error.h"
+#include "pvgrid/io/AtomicFile.h"
 #include "pvgrid/offscreen/OffscreenRender.h"
+#include "pvgrid/scene/Export.h"
 #include "pvgrid/scene/SceneSpec.h"
 
 namespace pvgrid::cli {
@@ -38,7 +41,7 @@ ViewOptions parseViewOptions(const ParsedArgs& args) {
   }
   options.camera = parseCameraPreset(args.value("camera").value_or("iso"));
   if (const auto threshold = args.value("threshold"))
-    options.threshold = parseProbabilityRange(*threshold);
+    options.threshold = parseCellThreshold(*threshold);
   if (const auto slice = args.value("slice"))
     options.slice = parseSlicePlane(*slice);
   if (const auto iso = args.number("iso")) {
@@ -90,8 +93,14 @@ int runRender(const ParsedArgs& args) {
     // Only PNG is written: any other name (a map, a .jpg) would get PNG bytes under it.
     if (lowerExtension(*out) != ".png")
       throw InvalidArgument("--out: expected an image name ending in .png, found '" + *out + "'");
+    checkWritableFile(*out);
   } else if (std::filesystem::exists(*out) && !std::filesystem::is_directory(*out)) {
     throw InvalidArgument("--out with --steps: expected a folder, found the file '" + *out + "'");
+  } else if (const std::string ext = lowerExtension(*out);
+             ext == ".png" || ext == ".jpg" || ext == ".jpeg") {
+    throw InvalidArgument(
+        "--out with --steps names a folder for step_000.png, step_001.png, ...; '" + *out +
+        "' looks like an image file");
   }
   const bool side_by_side = args.has("side-by-side");
   const auto view_text = args.value("view");
@@ -140,6 +149,10 @@ int runRender(const ParsedArgs& args) {
                             " is a map file without them");
     if (stop)
       throw InvalidArgument("--stop needs a dataset, but " + input_path + " is a map file");
+    if (args.has("resolution")) {
+      throw InvalidArgument("--resolution applies to datasets; " + input_path +
+                            " is a map file with its own resolution");
+    }
     if (source.filter)
       throw InvalidArgument("--filter needs the sweeps of a dataset, but " + input_path +
                             " is a map file without them");
@@ -200,7 +213,22 @@ int runRender(const ParsedArgs& args) {
       const std::string path = (std::filesystem::path(*out) / name).string();
       renderSideBySideToPng(scenes, render, path);
       progress.finish();
-      std::cout << "wrote " << path << "\n";
+      std::cout << "wrote " << path << " (" << render.width << "x" << render.height << ", "
+                << scenes.size() << (scenes.size() == 1 ? " view" : " views") << ")\n";
+    }
+    // Images of later steps from an earlier run stay (they are not pvgrid's to delete): say so.
+    std::size_t stale = 0;
+    for (int k = last + 1;; ++k) {
+      char name[32];
+      std::snprintf(name, sizeof name, "step_%03d.png", k);
+      if (!std::filesystem::exists(std::filesystem::path(*out) / name))
+        break;
+      ++stale;
+    }
+    if (stale > 0) {
+      std::cout << "note: " << *out << " also holds " << stale
+                << (stale == 1 ? " image" : " images") << " of later steps (from step_"
+                << std::setw(3) << std::setfill('0') << last + 1 << ".png) from an earlier run\n";
     }
     return 0;
   }
@@ -239,7 +267,9 @@ Command renderCommand() {
   c.usage =
       "INPUT --out IMAGE.png [--view LIST] [--stop K] [--threshold P_MIN:P_MAX] "
       "[--slice X,Y,Z:NX,NY,NZ] [--iso P] [--clip-z MAX] [--camera P] [--size WxH] "
-      "[--steps] [--side-by-side] [--filter rbf|brf|odometry|matching]";
+      "[--steps] [--side-by-side] [--resolution R] [--colormap NAME] [--color-by C] "
+      "[--background B] [--point-size PX] [--sigma-scale S] "
+      "[--filter rbf|brf|odometry|matching [matcher and filter options]]";
   c.description =
       "INPUT is a dataset (anything 'pvgrid info' reads; the map is built on the fly from\n"
       "stops 0..K at their odometry poses, crisp, at --resolution; with --filter F each stop\n"

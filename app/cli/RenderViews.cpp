@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <sstream>
 
 #include "MapInput.h"
 #include "RenderInput.h"
@@ -11,6 +12,7 @@
 #include "pvgrid/analysis/DenseVolume.h"
 #include "pvgrid/analysis/Gradient.h"
 #include "pvgrid/analysis/GradientArrows.h"
+#include "pvgrid/analysis/Histogram.h"
 #include "pvgrid/analysis/PathPreview.h"
 #include "pvgrid/analysis/Streamline.h"
 #include "pvgrid/scene/AnalysisLayers.h"
@@ -145,6 +147,15 @@ SceneSpec sliceScene(const ViewData& data, const ViewOptions& options) {
   const VoxelGrid& grid = mapOf(data, "slice");
   SliceLayer layer;
   layer.slice = sliceOf(grid, options);
+  if (layer.slice->isEmpty()) {
+    const Aabb box = metricBoundsOf(grid.bounds(), grid.resolution());
+    std::ostringstream text;
+    text << "--slice: the plane " << planeText(options, *layer.slice)
+         << " misses the map, whose bounds are x " << box.min.x() << ".." << box.max.x() << ", y "
+         << box.min.y() << ".." << box.max.y() << ", z " << box.min.z() << ".." << box.max.z()
+         << " m";
+    throw InvalidArgument(text.str());
+  }
   layer.color_map = mapOr(options);
   layer.unknown_transparent = false;
   SceneSpec scene;
@@ -159,6 +170,13 @@ SceneSpec sliceScene(const ViewData& data, const ViewOptions& options) {
 
 SceneSpec isoScene(const ViewData& data, const ViewOptions& options) {
   const VoxelGrid& grid = mapOf(data, "iso");
+  const ProbabilityHistogram histogram = probabilityHistogram(grid, HistogramOptions{1});
+  if (histogram.observed == 0 || !(options.iso_p > histogram.min_p) ||
+      !(options.iso_p < histogram.max_p)) {
+    throw InvalidArgument("--iso " + fixed(options.iso_p) +
+                          ": the iso-surface is empty: the map's observed p lie in " +
+                          observedRangeText(histogram));
+  }
   IsoSurfaceLayer layer;
   layer.volume = denseVolumeOf(grid, options);
   layer.iso_p = options.iso_p;

@@ -64,7 +64,7 @@ add_test(NAME render_steps_registered
                  --filter rbf --stop 1 --resolution 0.2 --size 320x160
                  --out ${PROJECT_BINARY_DIR}/golden/steps-registered)
 set_tests_properties(render_steps_registered PROPERTIES ENVIRONMENT "DISPLAY="
-  PASS_REGULAR_EXPRESSION "wrote [^\n]*step_000.png\nwrote [^\n]*step_001.png")
+  PASS_REGULAR_EXPRESSION "wrote [^\n]*step_000.png \\(320x160, 2 views\\)\nwrote [^\n]*step_001.png \\(320x160, 2 views\\)")
 add_test(NAME render_rejects_filter_on_map
          COMMAND pvgrid render ${PROJECT_BINARY_DIR}/golden/box-room-0.1.pvg --filter rbf
                  --out ${PROJECT_BINARY_DIR}/golden/unused.png)

@@ -107,6 +107,7 @@ class TestBuildCommand : public QObject {
                                "--resolution", "0.1", "--origin", "0.5,0.5,0.5"});
     QVERIFY2(run.exit_code == 0, qPrintable(run.err));
     QVERIFY(run.out.contains("wrote"));
+    QCOMPARE(run.err, QString());  // liboctomap's writer prints " done." to stderr; pvgrid not
     const Run info = runPvgrid({"info", map, "--json"});
     QVERIFY2(info.exit_code == 0, qPrintable(info.err));
     const QJsonObject j = QJsonDocument::fromJson(info.out.toUtf8()).object();
@@ -174,6 +175,15 @@ class TestBuildCommand : public QObject {
         {"bench", cloud, "--against", "octomap", "--resolution", "0", "--runs", "1"},
         {"bench", cloud, "--against", "octomap", "--resolution", "0.2,", "--runs", "1"},
         {"info", dir + "/missing.pvg"},
+        // Options typed twice, or not as plain decimal, never pass silently.
+        {"build", cloud, "--out", dir + "/a.pvg", "--out", dir + "/b.pvg"},
+        {"build", cloud, "--out", dir + "/m.pvg", "--resolution", "0x0.1p0"},
+        {"build", cloud, "--out", dir + "/m.pvg", "--threads", "1.0"},
+        {"build", cloud, "--out", dir + "/m.pvg", "--threads", "0x1"},
+        {"build", cloud, "--out", dir + "/m.pvg", "--origin", "1,2,3,"},
+        {"build", "--out", dir + "/m.pvg"},
+        // An output that is a folder is refused before the integration.
+        {"build", cloud, "--out", dir},
     };
     for (const QStringList& args : cases) {
       const Run run = runPvgrid(args);
@@ -183,6 +193,12 @@ class TestBuildCommand : public QObject {
       QVERIFY2(run.err.startsWith("pvgrid: error: "), qPrintable(run.err));
       QVERIFY(run.out.isEmpty());
     }
+    const Run twice = runPvgrid({"build", cloud, "--out", dir + "/a.pvg", "--out", dir + "/b.pvg"});
+    QCOMPARE(twice.err, QString("pvgrid: error: option '--out' is given twice ('" + dir +
+                                "/a.pvg', '" + dir + "/b.pvg'); give it once\n"));
+    const Run none = runPvgrid({"register", cloud});
+    QCOMPARE(none.err, QString("pvgrid: error: pvgrid register takes SOURCE TARGET, found '" +
+                               cloud + "' (see pvgrid register --help)\n"));
   }
 };
 

@@ -256,6 +256,25 @@ class TestEvalCommand : public QObject {
     QCOMPARE(differing, 0);
   }
 
+  void evalRefusesItsMistakesBeforeRegistering() {
+    const QString file =
+        QString::fromStdString(pvgrid::test::temporaryDirectory("eval-refusals")) + "/a-file";
+    {
+      QFile f(file);
+      QVERIFY(f.open(QIODevice::WriteOnly));
+    }
+    const pvgrid::test::CliRun onto_file =
+        pvgrid::test::runPvgrid({"eval", sampleSubset(3), "--report", file});
+    QCOMPARE(onto_file.exit_code, 1);
+    QVERIFY2(onto_file.err.contains("a folder of outputs is needed here"),
+             qPrintable(onto_file.err));
+    QVERIFY(onto_file.out.isEmpty());  // no filter ran
+    const pvgrid::test::CliRun twice = pvgrid::test::runPvgrid(
+        {"eval", sampleSubset(3), "--filters", "rbf,rbf", "--report", "/tmp/unused"});
+    QCOMPARE(twice.exit_code, 1);
+    QVERIFY2(twice.err.contains("--filters names 'rbf' twice"), qPrintable(twice.err));
+  }
+
   void evalRejectsAnUnknownFilter() {
     const pvgrid::test::CliRun run = pvgrid::test::runPvgrid(
         {"eval", sampleSubset(3), "--filters", "rbf,kalman", "--report", "/tmp/unused"});

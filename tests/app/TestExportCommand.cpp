@@ -2,6 +2,7 @@
 
 #include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -250,6 +251,13 @@ class TestExportCommand : public QObject {
         // The mesh fails after the map's load: the cells CSV of the same run is not written.
         {{"--cells", out + "/a.csv", "--mesh", out + "/a.stl", "--threshold", "0.99:1"},
          "no observed cell"},
+        // Every output name is checked before anything is written.
+        {{"--cells", out + "/a.csv", "--mesh", out + "/no/such/folder/a.ply"},
+         "folder '" + out + "/no/such/folder' does not exist"},
+        {{"--cells", out + "/a.csv", "--mesh", out}, "it is a folder"},
+        {{"--mesh", out + "/same.ply", "--cloud", out + "/same.ply"},
+         "--mesh and --cloud name the same file"},
+        {{"--mesh", out + "/a.ply", "--mesh", out + "/b.ply"}, "option '--mesh' is given twice"},
     };
     for (const auto& c : cases) {
       const CliRun run = runPvgrid(QStringList{"export", map} + c.args);
@@ -259,6 +267,54 @@ class TestExportCommand : public QObject {
                qPrintable(c.args.join(' ') + " -> " + run.err));
     }
     QCOMPARE(QDir(out).entryList(QDir::Files), QStringList());
+  }
+  void aFailedExportLeavesAnEarlierFileAsItWas() {
+    // --cells is first in line, the mesh's folder is missing: the old CSV must stay as it was.
+    const QString out = dir_ + "/keep";
+    QDir().mkpath(out);
+    const QString csv = out + "/cells.csv";
+    {
+      QFile file(csv);
+      QVERIFY(file.open(QIODevice::WriteOnly));
+      file.write("x,y,z,p\n1,2,3,0.5\n");
+    }
+    const CliRun run = runPvgrid({"export", QString::fromStdString(pvg_), "--cells", csv, "--mesh",
+                                  out + "/missing/mesh.ply"});
+    QCOMPARE(run.exit_code, 1);
+    QVERIFY(run.out.isEmpty());
+    QCOMPARE(readAll(csv.toStdString()), std::string("x,y,z,p\n1,2,3,0.5\n"));
+  }
+  void renderRefusesViewsThatWouldBeEmpty() {
+    const QString map = QString::fromStdString(pvg_);
+    const struct {
+      QStringList args;
+      QString message;
+    } cases[] = {
+        {{"--view", "iso", "--iso", "0.99"}, "--iso 0.99: the iso-surface is empty"},
+        {{"--view", "slice", "--slice", "100,100,100:0,0,1"}, "misses the map, whose bounds are"},
+        {{"--slice", "1,2,3:0,0,1,"}, "--slice normal: expected a comma-separated list"},
+        {{"--resolution", "0.5"}, "--resolution applies to datasets"},
+        {{"--size", "64x64", "--size", "80x80"}, "option '--size' is given twice"},
+    };
+    for (const auto& c : cases) {
+      const CliRun run =
+          runPvgrid(QStringList{"render", map, "--out", dir_ + "/empty.png"} + c.args);
+      QVERIFY2(run.exit_code == 1, qPrintable(c.args.join(' ')));
+      QVERIFY2(run.err.startsWith("pvgrid: error: ") && run.err.contains(c.message),
+               qPrintable(c.args.join(' ') + " -> " + run.err));
+    }
+    QVERIFY(!QFile::exists(dir_ + "/empty.png"));
+    // The keyword export takes selects the same cells in render.
+    const CliRun occupied = runPvgrid(
+        {"render", map, "--threshold", "occupied", "--size", "64x48", "--out", dir_ + "/o.png"});
+    QVERIFY2(occupied.exit_code == 0, qPrintable(occupied.err));
+    // --steps names a folder: an image name there is a mistake.
+    const CliRun steps = runPvgrid(
+        {"render", QString::fromStdString(pvgrid::test::sourcePath("sample_data/box-room")),
+         "--steps", "--out", dir_ + "/steps.png"});
+    QCOMPARE(steps.exit_code, 1);
+    QVERIFY2(steps.err.contains("looks like an image file"), qPrintable(steps.err));
+    QVERIFY(!QFileInfo::exists(dir_ + "/steps.png"));
   }
   void renderRefusesAnOutputThatIsNotAPngAndKeepsTheFile() {
     const QString map = QString::fromStdString(pvg_);

@@ -1,6 +1,7 @@
 #include "pvgrid/analysis/Histogram.h"
 
 #include <algorithm>
+#include <sstream>
 #include <string>
 
 #include "pvgrid/Error.h"
@@ -21,9 +22,19 @@ ProbabilityHistogram probabilityHistogram(const VoxelGrid& grid, const Histogram
     const int b = std::min(last, std::max(0, static_cast<int>(p * options.bins)));
     ++h.counts[static_cast<std::size_t>(b)];
     ++h.observed;
+    h.min_p = std::min(h.min_p, p);
+    h.max_p = std::max(h.max_p, p);
   });
   h.unknown_in_bounds = grid.unknownCountInBounds();
   return h;
+}
+
+std::string observedRangeText(const ProbabilityHistogram& histogram) {
+  if (histogram.observed == 0)
+    return "none (no observed cell)";
+  std::ostringstream text;
+  text << "[" << histogram.min_p << ", " << histogram.max_p << "]";
+  return text.str();
 }
 
 }  // namespace pvgrid

@@ -34,16 +34,6 @@ fs::path temporaryPathFor(const fs::path& target) {
   return temp;
 }
 
-void checkFolder(const std::string& path) {
-  const fs::path parent = fs::path(path).parent_path();
-  std::error_code ec;
-  if (!parent.empty() && !fs::is_directory(parent, ec)) {
-    throw FileError(path, "write", "folder '" + parent.string() + "' does not exist");
-  }
-  if (fs::is_directory(path, ec))
-    throw FileError(path, "write", "it is a folder");
-}
-
 /// Flushes the file's data to the disk, so that the rename never exposes an empty file.
 void syncFile(const fs::path& path) {
 #if defined(__unix__) || defined(__APPLE__)
@@ -80,9 +70,25 @@ void commit(const fs::path& temp, const std::string& path) {
 
 }  // namespace
 
+void checkWritableFile(const std::string& path) {
+  const fs::path parent = fs::path(path).parent_path();
+  std::error_code ec;
+  if (!parent.empty() && !fs::is_directory(parent, ec)) {
+    throw FileError(path, "write", "folder '" + parent.string() + "' does not exist");
+  }
+  if (fs::is_directory(path, ec))
+    throw FileError(path, "write", "it is a folder");
+}
+
+void checkWritableFolder(const std::string& path) {
+  std::error_code ec;
+  if (fs::exists(path, ec) && !fs::is_directory(path, ec))
+    throw FileError(path, "write", "it is a file, and a folder of outputs is needed here");
+}
+
 void writeFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write,
                          bool binary) {
-  checkFolder(path);
+  checkWritableFile(path);
   const fs::path temp = temporaryPathFor(path);
   try {
     std::ofstream out(temp, binary ? std::ios::binary | std::ios::trunc : std::ios::trunc);
@@ -104,7 +110,7 @@ void writeFileAtomically(const std::string& path, const std::function<void(std::
 
 void writeFileAtomicallyByPath(const std::string& path,
                                const std::function<void(const std::string&)>& write) {
-  checkFolder(path);
+  checkWritableFile(path);
   const fs::path temp = temporaryPathFor(path);
   {
     // Created here first, so an unwritable place is reported with its reason rather than by

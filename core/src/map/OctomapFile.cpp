@@ -139,6 +139,25 @@ std::unique_ptr<octomap::OcTree> readTree(const std::string& path, const std::st
 
 }  // namespace
 
+namespace {
+
+bool writeOctomapBinary(octomap::OcTree& tree, std::ostream& out) {
+  // OcTree::writeBinary, without the " done." that liboctomap prints to stderr: the same
+  // maximum-likelihood values and pruning, the same header, then the tree's own data writer.
+  tree.toMaxLikelihood();
+  tree.prune();
+  out << "# Octomap OcTree binary file\n"
+      << "# (feel free to add / change comments, but leave the first line as it is!)\n#\n"
+      << "id " << tree.getTreeType() << "\n"
+      << "size " << tree.size() << "\n"
+      << "res " << tree.getResolution() << "\n"
+      << "data\n";
+  tree.writeBinaryData(out);
+  return out.good();
+}
+
+}  // namespace
+
 bool octomapSupported() {
   return true;
 }
@@ -149,7 +168,7 @@ void writeOctomapBt(const VoxelGrid& grid, const std::string& path) {
   writeFileAtomically(
       path,
       [&](std::ostream& out) {
-        if (!tree->writeBinary(out))
+        if (!writeOctomapBinary(*tree, out))
           throw FileError(path, "write", "liboctomap could not write the tree");
       },
       true);

@@ -5,8 +5,11 @@
 #include <QtTest>
 
 #include <cstring>
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <random>
+#include <sstream>
 #include <string>
 
 #ifdef PVGRID_HAVE_OCTOMAP
@@ -79,6 +82,23 @@ class TestOctomapFiles : public QObject {
       QCOMPARE(int(ok[0]) - 32768, k.x);
       QCOMPARE(int(ok[2]) - 32768, k.z);
     });
+  }
+  void btIsByteForByteWhatLiboctomapWritesForTheSameTree() {
+    // pvgrid writes the header itself (liboctomap's writer prints " done." to stderr); the file
+    // must still be exactly what OcTree::writeBinary makes of the tree it holds.
+    const VoxelGrid grid = syntheticGrid();
+    const std::string path = tempDir("bt-bytes") + "/map.bt";
+    writeOctomapBt(grid, path);
+    std::ifstream file(path, std::ios::binary);
+    const std::string ours((std::istreambuf_iterator<char>(file)),
+                           std::istreambuf_iterator<char>());
+    octomap::OcTree tree(0.1);
+    QVERIFY(tree.readBinary(path));
+    std::ostringstream theirs(std::ios::out | std::ios::binary);
+    QVERIFY(tree.writeBinary(theirs));
+    QCOMPARE(ours.size(), theirs.str().size());
+    QVERIFY(ours == theirs.str());
+    QVERIFY(ours.rfind("# Octomap OcTree binary file\n", 0) == 0);
   }
   void btReadBackByPvgridHasSameCells() {
     const VoxelGrid grid = syntheticGrid();

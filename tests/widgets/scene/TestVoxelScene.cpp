@@ -24,6 +24,7 @@
 #include "pvgrid/analysis/Slice.h"
 #include "pvgrid/map/VoxelGrid.h"
 #include "pvgrid/offscreen/OffscreenRender.h"
+#include "pvgrid/scene/Export.h"
 #include "pvgrid/scene/vtk/IsoSurface.h"
 #include "pvgrid/scene/vtk/MapActors.h"
 #include "pvgrid/scene/vtk/SceneBuilder.h"
@@ -243,17 +244,17 @@ class TestVoxelScene : public QObject {
     buildVoxelFaceMesh(grid, high, &stats);
     QCOMPARE(stats.cells, std::size_t(1));
     VoxelSelection free_cells;
-    free_cells.range = parseProbabilityRange("0:0.5");
+    free_cells.range = parseCellThreshold("0:0.5");
     buildVoxelFaceMesh(grid, free_cells, &stats);
     QCOMPARE(stats.cells, std::size_t(1));
     VoxelSelection all;
-    all.range = parseProbabilityRange("0:1");
+    all.range = parseCellThreshold("0:1");
     QCOMPARE(faceCount(grid, all), vtkIdType(18));
     VoxelSelection bad;
     bad.range = {0.8, 0.6, false};
     QVERIFY_EXCEPTION_THROWN(buildVoxelFaceMesh(grid, bad), InvalidArgument);
-    QVERIFY_EXCEPTION_THROWN(parseProbabilityRange("0.7"), InvalidArgument);
-    QVERIFY_EXCEPTION_THROWN(parseProbabilityRange("0.7:1.5"), InvalidArgument);
+    QVERIFY_EXCEPTION_THROWN(parseCellThreshold("0.7"), InvalidArgument);
+    QVERIFY_EXCEPTION_THROWN(parseCellThreshold("0.7:1.5"), InvalidArgument);
   }
 
   void heightLimitHidesTheCellsAboveIt() {

@@ -7,6 +7,7 @@
 
 #include "pvgrid/Error.h"
 #include "pvgrid/analysis/DenseVolume.h"
+#include "pvgrid/analysis/Histogram.h"
 #include "pvgrid/io/PointCloudFile.h"
 #include "pvgrid/map/MapFile.h"
 #include "pvgrid/map/MapFiles.h"
@@ -31,19 +32,7 @@ std::string fileSizeText(const std::string& path) {
 }
 
 std::string observedRangeText(const VoxelGrid& grid) {
-  double lo = std::numeric_limits<double>::infinity();
-  double hi = -lo;
-  const double tau = grid.options().tau;
-  grid.forEachCell([&](const VoxelKey&, float l) {
-    const double p = probabilityOf(l, tau);
-    lo = std::min(lo, p);
-    hi = std::max(hi, p);
-  });
-  if (lo > hi)
-    return "none (no observed cell)";
-  std::ostringstream text;
-  text << "[" << lo << ", " << hi << "]";
-  return text.str();
+  return observedRangeText(probabilityHistogram(grid, HistogramOptions{1}));
 }
 
 BuiltMesh buildExportMesh(const VoxelGrid& grid, const MeshRequest& request,

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "pvgrid/Error.h"
+#include "pvgrid/io/NumberText.h"
 
 namespace pvgrid {
 namespace {
@@ -17,29 +18,6 @@ std::string lowered(std::string text) {
   std::transform(text.begin(), text.end(), text.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return text;
-}
-
-/// Parses "A,B,C" into `count` finite numbers; the messages name `what`.
-std::vector<double> numberList(const std::string& text, std::size_t count,
-                               const std::string& what) {
-  std::vector<double> numbers;
-  std::stringstream stream(text);
-  std::string item;
-  while (std::getline(stream, item, ',')) {
-    errno = 0;
-    char* end = nullptr;
-    const double value = std::strtod(item.c_str(), &end);
-    if (item.empty() || end != item.c_str() + item.size() || errno == ERANGE ||
-        !std::isfinite(value)) {
-      throw InvalidArgument(what + ": expected a number, found '" + item + "'");
-    }
-    numbers.push_back(value);
-  }
-  if (numbers.size() != count) {
-    throw InvalidArgument(what + ": expected " + std::to_string(count) +
-                          " comma-separated numbers, found '" + text + "'");
-  }
-  return numbers;
 }
 
 }  // namespace
@@ -100,40 +78,13 @@ Background parseBackground(const std::string& name) {
   throw InvalidArgument("unknown background '" + name + "' (valid: white, dark)");
 }
 
-ProbabilityRange parseProbabilityRange(const std::string& text) {
-  const auto bad = [&] {
-    return InvalidArgument(
-        "a probability range must be P_MIN:P_MAX with 0 <= P_MIN <= P_MAX <= 1, got '" + text +
-        "'");
-  };
-  const auto colon = text.find(':');
-  if (colon == std::string::npos)
-    throw bad();
-  const auto number = [&](const std::string& s) {
-    if (s.empty())
-      throw bad();
-    char* end = nullptr;
-    const double v = std::strtod(s.c_str(), &end);
-    if (end != s.c_str() + s.size() || !(v >= 0.0 && v <= 1.0))
-      throw bad();
-    return v;
-  };
-  ProbabilityRange range;
-  range.min = number(text.substr(0, colon));
-  range.max = number(text.substr(colon + 1));
-  range.min_exclusive = false;
-  if (range.min > range.max)
-    throw bad();
-  return range;
-}
-
 SlicePlane parseSlicePlane(const std::string& text) {
   const auto colon = text.find(':');
   if (colon == std::string::npos)
     throw InvalidArgument("--slice must be X,Y,Z:NX,NY,NZ (a point and a normal), got '" + text +
                           "'");
-  const std::vector<double> p = numberList(text.substr(0, colon), 3, "--slice point");
-  const std::vector<double> n = numberList(text.substr(colon + 1), 3, "--slice normal");
+  const std::vector<double> p = parseNumberList(text.substr(0, colon), 3, "--slice point");
+  const std::vector<double> n = parseNumberList(text.substr(colon + 1), 3, "--slice normal");
   SlicePlane plane;
   plane.point = {p[0], p[1], p[2]};
   plane.normal = {n[0], n[1], n[2]};

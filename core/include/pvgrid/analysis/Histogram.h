@@ -4,6 +4,7 @@
 /// the grid's bounds counted separately.
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 namespace pvgrid {
@@ -24,6 +25,10 @@ struct ProbabilityHistogram {
   std::size_t observed = 0;
   /// Never-observed cells inside grid.bounds() (not in any bin).
   double unknown_in_bounds = 0.0;
+  /// The smallest and the largest p of an observed cell (1 and 0 when none is observed).
+  double min_p = 1.0;
+  /// See min_p.
+  double max_p = 0.0;
   /// Bin width 1 / N.
   double binWidth() const { return counts.empty() ? 0.0 : 1.0 / counts.size(); }
   /// Lower edge of bin b.
@@ -35,5 +40,8 @@ struct ProbabilityHistogram {
 /// The histogram of p over the observed cells (throws InvalidArgument for bins out of range).
 ProbabilityHistogram probabilityHistogram(const VoxelGrid& grid,
                                           const HistogramOptions& options = {});
+
+/// "[0.1192, 0.971]", the observed range of p for messages, or "none (no observed cell)".
+std::string observedRangeText(const ProbabilityHistogram& histogram);
 
 }  // namespace pvgrid

@@ -20,4 +20,12 @@ void writeFileAtomically(const std::string& path, const std::function<void(std::
 void writeFileAtomicallyByPath(const std::string& path,
                                const std::function<void(const std::string& temporary_path)>& write);
 
+/// Throws FileError (naming `path`) unless a file could be written at `path`: its folder exists
+/// and `path` is not itself a folder. Commands call it for every output before any work.
+void checkWritableFile(const std::string& path);
+
+/// Throws FileError (naming `path`) unless `path` is a folder or names none yet (a folder of
+/// outputs, created when missing): an existing file there is refused.
+void checkWritableFolder(const std::string& path);
+
 }  // namespace pvgrid

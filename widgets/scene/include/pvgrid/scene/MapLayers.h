@@ -38,9 +38,6 @@ struct ProbabilityRange {
   bool operator!=(const ProbabilityRange& other) const { return !(*this == other); }
 };
 
-/// Parses "P_MIN:P_MAX" (closed range, 0 <= P_MIN <= P_MAX <= 1); throws InvalidArgument.
-ProbabilityRange parseProbabilityRange(const std::string& text);
-
 /// Voxels of a grid as the exposed faces of the selected cells, coloured by probability.
 struct VoxelLayer {
   /// The grid; shared, never copied.
