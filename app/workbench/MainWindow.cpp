@@ -160,6 +160,8 @@ void MainWindow::setCeilingHidden(bool hidden) {
 void MainWindow::buildMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   file->addAction(tr("&Open..."), open_, &OpenAction::chooseAndOpen, QKeySequence::Open);
+  file->addAction(tr("Open &folder..."), open_, &OpenAction::chooseFolderAndOpen,
+                  QKeySequence(tr("Ctrl+Shift+O")));
   recent_menu_ = file->addMenu(tr("Open &recent"));
   refreshRecentMenu();
   file->addSeparator();

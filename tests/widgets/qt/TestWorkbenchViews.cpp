@@ -2,7 +2,9 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
+#include <QFile>
 #include <QLabel>
+#include <QProgressDialog>
 #include <QSignalSpy>
 #include <QWheelEvent>
 #include <QtTest>
@@ -347,6 +349,43 @@ class TestWorkbenchViews : public QObject {
     const QString error = OpenAction::openBlocking(*session_, missing);
     QVERIFY(!error.isEmpty());
     QVERIFY2(error.contains("does-not-exist.pcd"), qPrintable(error));
+    QCOMPARE(session_->stepCount(), steps);
+    QCOMPARE(session_->path(), sample_);
+  }
+
+  void anOpenErrorIsReportedWithTheProgressDialogClosed() {
+    // The error box used to open while the window-modal progress dialog was still shown: the
+    // dialog stayed on top of it and held its input until cancelled.
+    QWidget parent;
+    parent.show();
+    OpenAction action(*session_, &parent);
+    bool reported = false;
+    action.report_error = [&](const QString& message) {
+      reported = true;
+      QVERIFY2(message.contains("truncated"), qPrintable(message));
+      for (QProgressDialog* dialog : parent.findChildren<QProgressDialog*>())
+        QVERIFY(!dialog->isVisible());
+    };
+    const QString dir = QString::fromStdString(test::temporaryDirectory("open-error"));
+    const QString truncated = dir + "/truncated.csv";
+    QFile::remove(truncated);
+    {
+      QFile in(sample_ + "/stop_00.csv");
+      QVERIFY(in.open(QIODevice::ReadOnly));
+      QFile out(truncated);
+      QVERIFY(out.open(QIODevice::WriteOnly));
+      out.write(in.read(300000));
+    }
+    const int steps = session_->stepCount();
+    QSignalSpy finished(&action, &OpenAction::finished);
+    action.open(truncated);
+    // As after 300 ms of a slow load: the progress dialog is up when the error comes.
+    const QList<QProgressDialog*> dialogs = parent.findChildren<QProgressDialog*>();
+    QCOMPARE(dialogs.size(), 1);
+    dialogs.front()->show();
+    QVERIFY(finished.wait(30000));
+    QVERIFY(reported);
+    QCOMPARE(finished.front().front().toBool(), false);
     QCOMPARE(session_->stepCount(), steps);
     QCOMPARE(session_->path(), sample_);
   }

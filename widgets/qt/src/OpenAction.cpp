@@ -91,6 +91,10 @@ void OpenAction::open(const QString& path) {
   connect(watcher, &QFutureWatcher<LoadResult>::finished, this, [=] {
     const LoadResult result = watcher->result();
     watcher->deleteLater();
+    // Closed now, not only deleted later: the error box's event loop would keep the window-modal
+    // progress dialog on top of it, holding its input.
+    poll->stop();
+    dialog->hide();
     dialog->deleteLater();
     if (!result.loaded()) {
       if (!progress->isCancelled())
@@ -103,6 +107,14 @@ void OpenAction::open(const QString& path) {
     emit finished(true);
   });
   watcher->setFuture(QtConcurrent::run([path, progress] { return load(path, *progress); }));
+}
+
+void OpenAction::chooseFolderAndOpen() {
+  const QString folder =
+      QFileDialog::getExistingDirectory(dialog_parent_, tr("Open a dataset or 3DTK scan folder"),
+                                        QString(), QFileDialog::ShowDirsOnly);
+  if (!folder.isEmpty())
+    open(folder);
 }
 
 void OpenAction::chooseAndOpen() {

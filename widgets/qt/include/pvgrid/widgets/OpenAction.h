@@ -29,8 +29,11 @@ class OpenAction : public QObject {
 
   /// Loads `path` on a worker thread, showing progress; emits finished() when done.
   void open(const QString& path);
-  /// Asks for a file or folder, then open()s it.
+  /// Asks for a file (a scan of a 3DTK folder or a dataset.json stands for its folder), then
+  /// open()s it.
   void chooseAndOpen();
+  /// Asks for a folder (a dataset or a 3DTK scan folder), then open()s it.
+  void chooseFolderAndOpen();
   /// Recently opened paths, newest first (persisted with QSettings).
   static QStringList recentFiles();
 
