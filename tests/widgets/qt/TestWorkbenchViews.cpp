@@ -199,6 +199,24 @@ class TestWorkbenchViews : public QObject {
     threshold_->setRange(0.5, 1.0);
   }
 
+  void enterInAValueBoxGivesTheKeysBackToTheWindow() {
+    // After typing a threshold and Enter, Home / End / comma / period must step again.
+    threshold_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(threshold_.get()));
+    threshold_->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(threshold_.get()));
+    QDoubleSpinBox* min_box = threshold_->findChildren<QDoubleSpinBox*>().at(0);
+    min_box->setFocus();
+    QTRY_VERIFY(min_box->hasFocus());
+    min_box->selectAll();
+    QTest::keyClicks(min_box, "0.6");
+    QTest::keyClick(min_box, Qt::Key_Return);
+    QCOMPARE(views_->threshold().min, 0.6);
+    QVERIFY(!min_box->hasFocus());
+    threshold_->setRange(0.5, 1.0);
+    threshold_->hide();
+  }
+
   void wheelOverAnUnfocusedValueBoxLeavesItsValue() {
     QDoubleSpinBox* min_box = threshold_->findChildren<QDoubleSpinBox*>().at(0);
     min_box->clearFocus();

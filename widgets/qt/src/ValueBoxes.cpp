@@ -32,6 +32,12 @@ void guardValueBox(QAbstractSpinBox* box) {
   box->setKeyboardTracking(false);
   box->setFocusPolicy(Qt::StrongFocus);
   box->installEventFilter(new WheelGuard(box));
+  // Enter takes the value and gives the keys back to the window: the step and view shortcuts
+  // (Home, End, comma, period, digits) would otherwise keep editing the box.
+  QObject::connect(box, &QAbstractSpinBox::editingFinished, box, [box] {
+    if (box->hasFocus())
+      box->clearFocus();
+  });
 }
 
 QDoubleSpinBox* valueBox(QWidget* parent, double min, double max, int decimals, double step,
