@@ -1,6 +1,7 @@
 #include "MainWindow.h"
 
 #include <QAction>
+#include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDockWidget>
@@ -24,6 +25,7 @@
 #include "pvgrid/Version.h"
 #include "pvgrid/analysis/Ceiling.h"
 #include "pvgrid/map/VoxelGrid.h"
+#include "pvgrid/scene/ColorMap.h"
 #include "pvgrid/widgets/CellPickPanel.h"
 #include "pvgrid/widgets/CursorProbe.h"
 #include "pvgrid/widgets/ExportActions.h"
@@ -105,6 +107,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   });
 
   buildMenus();
+  try {
+    // The colour map of the last session (viridis at first).
+    views_->setColorMap(
+        parseColorMap(QSettings().value("view/colorMap", "viridis").toString().toStdString()));
+  } catch (const std::exception&) {
+  }
   QSettings settings;
   restoreGeometry(settings.value("window/geometry").toByteArray());
   if (!restoreState(settings.value("window/state").toByteArray())) {
@@ -141,6 +149,11 @@ QDockWidget* MainWindow::addDock(QWidget* panel, const QString& title, const cha
   addDockWidget(area, dock);
   panels_menu_->addAction(dock->toggleViewAction());
   return dock;
+}
+
+void MainWindow::setColorMap(ColorMapName map) {
+  views_->setColorMap(map);
+  QSettings().setValue("view/colorMap", QString::fromLatin1(colorMapName(map)));
 }
 
 void MainWindow::setCeilingHidden(bool hidden) {
@@ -184,6 +197,20 @@ void MainWindow::buildMenus() {
   ceiling->setCheckable(true);
   ceiling->setShortcut(QKeySequence(Qt::Key_H));
   connect(ceiling, &QAction::toggled, this, &MainWindow::setCeilingHidden);
+  QMenu* colors = view->addMenu(tr("Colour &map"));
+  auto* color_group = new QActionGroup(colors);
+  for (const ColorMapName map : allColorMaps()) {
+    QAction* action = colors->addAction(QString::fromLatin1(colorMapName(map)));
+    action->setCheckable(true);
+    action->setData(static_cast<int>(map));
+    color_group->addAction(action);
+    connect(action, &QAction::triggered, this, [this, map] { setColorMap(map); });
+  }
+  connect(views_, &SideBySideView::colorMapChanged, colors, [color_group](ColorMapName map) {
+    for (QAction* action : color_group->actions())
+      action->setChecked(action->data().toInt() == static_cast<int>(map));
+  });
+  color_group->actions().front()->setChecked(true);
   QAction* link = view->addAction(tr("&Link cameras"));
   link->setCheckable(true);
   link->setChecked(true);

@@ -5,6 +5,8 @@
 
 #include <QMainWindow>
 
+#include "pvgrid/scene/ColorMap.h"
+
 namespace pvgrid::widgets {
 class CellPickPanel;
 class MapLayersPanel;
@@ -59,6 +61,9 @@ class MainWindow : public QMainWindow {
   widgets::SliceView2D& sliceView() const { return *slice_view_; }
   /// Hides (or shows again) the top of the map and the clouds: a room's ceiling.
   void setCeilingHidden(bool hidden);
+  /// Entry point of View > Colour map: both views, the slice and the arrows, remembered for
+  /// the next session.
+  void setColorMap(ColorMapName map);
 
  protected:
   void closeEvent(QCloseEvent* event) override;

@@ -20,6 +20,7 @@
 #include "MainWindow.h"
 #include "pvgrid/Version.h"
 #include "pvgrid/pose/PoseFilter.h"
+#include "pvgrid/scene/ColorMap.h"
 #include "pvgrid/scene/MapLayers.h"
 #include "pvgrid/scene/SceneSpec.h"
 #include "pvgrid/widgets/OpenAction.h"
@@ -92,8 +93,10 @@ int main(int argc, char** argv) {
                                  "slice the map on the plane through X,Y,Z (metres) with normal "
                                  "NX,NY,NZ, as pvgrid render --slice",
                                  "X,Y,Z:NX,NY,NZ");
+  const QCommandLineOption colormap(
+      "colormap", QString::fromStdString("colour map: " + pvgrid::colorMapNameList()), "NAME");
   parser.addOptions(
-      {step, filter, threshold, resolution, hide_ceiling, slice, screenshot, size, quit});
+      {step, filter, threshold, resolution, hide_ceiling, slice, colormap, screenshot, size, quit});
   parser.process(*app);  // --help and --version print and exit here
 
   pvgrid::workbench::MainWindow window;
@@ -114,6 +117,13 @@ int main(int argc, char** argv) {
       fail("--screenshot: expected a file name ending in .png, found '" + target.filePath() + "'");
     if (!target.absoluteDir().exists())
       fail("--screenshot: the folder '" + target.absolutePath() + "' does not exist");
+  }
+  if (parser.isSet(colormap)) {
+    try {
+      window.setColorMap(pvgrid::parseColorMap(parser.value(colormap).toStdString()));
+    } catch (const std::exception& e) {
+      fail(QString("--colormap: ") + e.what());
+    }
   }
   pvgrid::RegistrationOptions options = window.session().registrationOptions();
   if (parser.isSet(filter)) {

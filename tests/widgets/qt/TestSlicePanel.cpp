@@ -219,6 +219,32 @@ class TestSlicePanel : public QObject {
     QCOMPARE(view_2d_->readoutAt(image.topLeft() - QPointF(2, 2)), QString());
   }
 
+  void aColourMapReachesTheMapViewTheSliceAndItsOverlay() {
+    QSignalSpy changed(views_.get(), &SideBySideView::colorMapChanged);
+    views_->setColorMap(ColorMapName::Magma);
+    QCOMPARE(changed.count(), 1);
+    QCOMPARE(views_->colorMap(), ColorMapName::Magma);
+    QCOMPARE(views_->mapView().scene().voxels.front().color_map, ColorMapName::Magma);
+    QCOMPARE(views_->mapScene(session_->currentStep()).voxels.front().color_map,
+             ColorMapName::Magma);
+    QCOMPARE(view_2d_->colorMap(), ColorMapName::Magma);
+    QCOMPARE(views_->mapView().overlay("slice").slices.front().color_map, ColorMapName::Magma);
+    // The 2D view's pixels are recoloured, not only its setting.
+    const SliceImage& slice = *panel_->currentSlice();
+    const auto [known, unknown] = knownAndUnknown(slice);
+    QVERIFY(known >= 0);
+    const int i = known % slice.width;
+    const int j = known / slice.width;
+    QCOMPARE(view_2d_->colouredImage().pixel(i, slice.height - 1 - j),
+             slicePixelColor(ColorMapName::Magma, slice.probability[known], false));
+    QVERIFY(slicePixelColor(ColorMapName::Magma, slice.probability[known], false) !=
+            slicePixelColor(ColorMapName::Viridis, slice.probability[known], false));
+    views_->setColorMap(ColorMapName::Magma);  // the same map again: nothing happens
+    QCOMPARE(changed.count(), 1);
+    views_->setColorMap(ColorMapName::Viridis);
+    QCOMPARE(view_2d_->colorMap(), ColorMapName::Viridis);
+  }
+
   void colourBarLabelsNeverOverlap() {
     // 16 px labels: quarters need 4 gaps of 1.15 lines (73.6 px), halves 36.8 px.
     QCOMPARE(colorBarTicks(200.0, 16.0), (std::vector<double>{0.0, 0.25, 0.5, 0.75, 1.0}));

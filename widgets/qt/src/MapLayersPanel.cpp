@@ -47,6 +47,8 @@ MapLayersPanel::MapLayersPanel(WorkbenchSession& session, SideBySideView& views,
   watcher_ = new QFutureWatcher<MapLayerResult>(this);
   connect(watcher_, &QFutureWatcher<MapLayerResult>::finished, this,
           &MapLayersPanel::onJobFinished);
+  connect(&views_, &SideBySideView::colorMapChanged, this,
+          [this] { setOverlay(views_.mapView(), kArrowsOverlay, arrowsScene()); });
   connect(&session_, &WorkbenchSession::stepChanged, this, &MapLayersPanel::recompute);
   connect(&session_, &WorkbenchSession::stepCompleted, this, [this](int k) {
     if (k <= session_.currentStep())
@@ -230,7 +232,8 @@ void MapLayersPanel::onJobFinished() {
 
 void MapLayersPanel::apply(const MapLayerResult& result) {
   SceneView& view = views_.mapView();
-  setOverlay(view, kArrowsOverlay, sceneOf(options_.arrows ? result.arrows : std::nullopt));
+  last_arrows_ = result.arrows;
+  setOverlay(view, kArrowsOverlay, arrowsScene());
   SceneSpec lines;
   if (result.streamlines)
     lines.streamlines.push_back(*result.streamlines);
@@ -242,6 +245,13 @@ void MapLayersPanel::apply(const MapLayerResult& result) {
   job_status_ = result.message;
   status_->setText(status());
   emit layersUpdated();
+}
+
+SceneSpec MapLayersPanel::arrowsScene() const {
+  std::optional<ArrowLayer> arrows = options_.arrows ? last_arrows_ : std::nullopt;
+  if (arrows)
+    arrows->color_map = views_.colorMap();  // the map view's colour map
+  return sceneOf(arrows);
 }
 
 void MapLayersPanel::refreshTrajectory() {

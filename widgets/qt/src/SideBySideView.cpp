@@ -97,6 +97,7 @@ SceneSpec SideBySideView::cloudScene(int step) const {
   }
   layer.max_z = max_z_;
   layer.color_by = ColorBy::Height;
+  layer.color_map = color_map_;
   layer.color_range = heightRange();
   layer.name = "height";
   spec.clouds.push_back(layer);
@@ -130,6 +131,14 @@ std::optional<std::pair<double, double>> SideBySideView::heightRange() const {
   return z;
 }
 
+void SideBySideView::setColorMap(ColorMapName color_map) {
+  if (color_map == color_map_)
+    return;
+  color_map_ = color_map;
+  refresh();
+  emit colorMapChanged(color_map);
+}
+
 SceneSpec SideBySideView::mapScene(int step) const {
   SceneSpec spec;
   if (step < 0 || step >= session_.stepCount())
@@ -141,6 +150,7 @@ SceneSpec SideBySideView::mapScene(int step) const {
     layer.max_z = max_z_;
     layer.show_free = show_free_;
     layer.show_unknown = show_unknown_;
+    layer.color_map = color_map_;
     spec.voxels.push_back(layer);
     if (const StepResult* result = session_.result(step)) {
       spec.title = "map after step " + std::to_string(step) + " (" + result->record.filter + ")";

@@ -109,6 +109,14 @@ SlicePanel::SlicePanel(WorkbenchSession& session, SideBySideView& views, SliceVi
     followMap();
   });
   connect(&session_, &WorkbenchSession::stepChanged, this, &SlicePanel::followMap);
+  connect(&views_, &SideBySideView::colorMapChanged, this, [this](ColorMapName color_map) {
+    if (!slice_)
+      return;
+    view_2d_.setSlice(slice_, color_map);
+    if (slice_->isEmpty())
+      view_2d_.setNote(tr("the plane misses the map"));
+    refreshOverlay();
+  });
   followMap();
   refreshControls();
 }

@@ -16,6 +16,7 @@
 #include <Eigen/Core>
 
 #include "pvgrid/scene/AnalysisLayers.h"
+#include "pvgrid/scene/SceneSpec.h"
 #include "pvgrid/widgets/PickedCell.h"
 
 class QCheckBox;
@@ -97,6 +98,8 @@ class MapLayersPanel : public QWidget {
   void startJob();
   void onJobFinished();
   void apply(const MapLayerResult& result);
+  /// The overlay of the newest arrows, in the map view's colour map.
+  SceneSpec arrowsScene() const;
   void refreshTrajectory();
   std::optional<double> clipZ() const;
 
@@ -104,6 +107,7 @@ class MapLayersPanel : public QWidget {
   SideBySideView& views_;
   MapLayerOptions options_;
   std::optional<PickedCell> picked_;
+  std::optional<ArrowLayer> last_arrows_;
   QFutureWatcher<MapLayerResult>* watcher_ = nullptr;
   int requested_ = 0;
   /// A job runs (its finished signal not handled yet).

@@ -45,6 +45,11 @@ class SideBySideView : public QWidget {
   void setContextVisible(bool free, bool unknown);
   /// Hides cells and points above this height (metres; none: all), e.g. a room's ceiling.
   void setMaxHeight(std::optional<double> max_z);
+  /// Colours both views (the cloud's heights, the cells' p) and, through colorMapChanged(), the
+  /// slice and the gradient layers with `color_map` (viridis by default).
+  void setColorMap(ColorMapName color_map);
+  /// The colour map of both views.
+  ColorMapName colorMap() const { return color_map_; }
   /// Cells of the map after the current step that the map view draws (threshold and height).
   std::size_t shownCellCount() const { return shown_cells_; }
   /// Shows the current step again (after an option changed).
@@ -54,6 +59,8 @@ class SideBySideView : public QWidget {
   /// Both views show the current step with the current options (shownCellCount() is up to
   /// date): after every step change, threshold, height or context change.
   void shown();
+  /// setColorMap() chose another colour map (both views are redrawn already).
+  void colorMapChanged(ColorMapName color_map);
 
  private:
   void showStep(int step, bool refit);
@@ -64,6 +71,7 @@ class SideBySideView : public QWidget {
   SceneView* cloud_view_ = nullptr;
   SceneView* map_view_ = nullptr;
   bool linked_ = true;
+  ColorMapName color_map_ = ColorMapName::Viridis;
   /// True once the shared camera was fitted to both views' data.
   bool fitted_both_ = false;
   ProbabilityRange range_;
