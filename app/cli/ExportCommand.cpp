@@ -50,6 +50,8 @@ struct ExportPlan {
   double resolution = OccupancyOptions{}.resolution;
   OccupancyMode mode = OccupancyMode::Crisp;
   MeshExportOptions mesh_options;
+  /// --clip-z: cells (centres) and points above this height are left out.
+  std::optional<double> max_z;
 
   bool needsGrid() const { return mesh || volume || map || cells; }
 };
@@ -118,6 +120,12 @@ ExportPlan planOf(const ParsedArgs& args) {
   }
   if (const auto map = args.value("colormap"))
     plan.mesh_options.color_map = parseColorMap(*map);
+  plan.max_z = args.number("clip-z");
+  if (plan.max_z && !plan.cells && !(plan.mesh && !plan.iso) && !plan.cloud) {
+    throw InvalidArgument(
+        "--clip-z cuts the cells of --cells and of a cell-face --mesh and the points of --cloud; "
+        "none is written");
+  }
 
   const auto resolution = args.number("resolution");
   const auto mode = args.value("mode");
@@ -175,10 +183,12 @@ int runExport(const ParsedArgs& args) {
   // The same calls as the workbench's File > Export (pvgrid/scene/ExportFiles.h).
   std::vector<VoxelKey> cells;
   if (plan.cells)
-    cells = selectExportCells(*loaded.grid, plan.range, *plan.cells, progress);
+    cells = selectExportCells(*loaded.grid, plan.range, *plan.cells, progress, plan.max_z);
   std::optional<BuiltMesh> mesh;
-  if (plan.mesh)
-    mesh = buildExportMesh(*loaded.grid, MeshRequest{plan.range, plan.iso}, *plan.mesh, progress);
+  if (plan.mesh) {
+    mesh = buildExportMesh(*loaded.grid, MeshRequest{plan.range, plan.iso, plan.max_z}, *plan.mesh,
+                           progress);
+  }
 
   if (plan.map)
     lines.push_back(exportMapFile(*loaded.grid, *plan.map, progress));
@@ -186,7 +196,7 @@ int runExport(const ParsedArgs& args) {
     const Dataset& dataset = *loaded.dataset;
     lines.push_back(exportCloudFile(mergedCloud(dataset, progress), *plan.cloud,
                                     std::to_string(dataset.stops.size()) + " stops, world frame",
-                                    progress));
+                                    progress, plan.max_z));
   }
   if (plan.volume)
     lines.push_back(exportVolumeFile(*loaded.grid, *plan.volume, progress));
@@ -209,7 +219,7 @@ Command exportCommand() {
   c.usage =
       "INPUT [--mesh FILE [--iso P]] [--threshold P_MIN:P_MAX] [--volume FILE.vti] "
       "[--cloud FILE] [--map FILE] [--cells FILE.csv] [--resolution R] [--mode crisp|relaxed] "
-      "[--colormap NAME]";
+      "[--colormap NAME] [--clip-z MAX]";
   c.description =
       "INPUT is a map file (.pvg, .bt, .ot) or anything 'pvgrid info' reads; from a dataset the\n"
       "map is built first: crisp (or --mode relaxed) integration of every stop at its odometry\n"
@@ -236,7 +246,9 @@ Command exportCommand() {
                {"cells", "FILE.csv", "cell list x,y,z,p"},
                {"resolution", "R", "cell size in metres for datasets (default 0.05)"},
                {"mode", "M", "crisp (default) or relaxed integration for datasets"},
-               {"colormap", "NAME", "vertex colours of PLY/glTF meshes (default viridis)"}};
+               {"colormap", "NAME", "vertex colours of PLY/glTF meshes (default viridis)"},
+               {"clip-z", "MAX",
+                "leave out cells (by centre) and points above MAX metres, as render --clip-z"}};
   c.min_positional = 1;
   c.max_positional = 1;
   c.run = runExport;

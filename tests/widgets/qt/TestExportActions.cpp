@@ -170,6 +170,36 @@ class TestExportActions : public QObject {
     QVERIFY(rows.size() - 1 < map().counts().observed());
   }
 
+  void theShownExportsLeaveOutAHiddenCeiling() {
+    // "Shown cells" means what the views show: with the ceiling hidden, the cells and points
+    // above the cut are not written either (the files used to hold the whole map and cloud).
+    const double cut = 1.2;
+    views_->setMaxHeight(cut);
+    QVERIFY(runExport(actions_->exportCells(QString::fromStdString(file("low.csv")))));
+    const std::vector<std::string> rows = test::textLines(test::readAll(file("low.csv")));
+    QCOMPARE(rows.size() - 1, views_->shownCellCount());
+    QVERIFY(views_->shownCellCount() < selectCells(map(), range_).size());
+    double highest = -1e9;
+    for (std::size_t r = 1; r < rows.size(); ++r) {
+      const std::size_t a = rows[r].find(',');
+      const std::size_t b = rows[r].find(',', a + 1);
+      highest = std::max(highest, std::stod(rows[r].substr(b + 1)));
+    }
+    QVERIFY2(highest <= cut, qPrintable(QString::number(highest)));
+    QVERIFY(runExport(actions_->exportMesh(QString::fromStdString(file("low.ply")))));
+    QCOMPARE(test::readMeshBack(file("low.ply")).polygons,
+             static_cast<long long>(buildCellFaceMesh(map(), range_, cut).faceCount()));
+    QVERIFY(buildCellFaceMesh(map(), range_, cut).faceCount() <
+            buildCellFaceMesh(map(), range_).faceCount());
+    QVERIFY(runExport(actions_->exportCloud(QString::fromStdString(file("low.pcd")))));
+    const Cloud low = readPointCloud(file("low.pcd"));
+    QVERIFY(low.hitCount() > 1000);
+    QVERIFY(low.hitCount() < session_->stopCloudWorld(1)->hitCount());
+    for (const Eigen::Vector3f& point : low.points)
+      QVERIFY(point.z() <= cut);
+    views_->setMaxHeight(std::nullopt);
+  }
+
   void reportNamesEveryStep() {
     const QString report = dir_ + "/report";
     QVERIFY(runExport(actions_->exportReport(report)));

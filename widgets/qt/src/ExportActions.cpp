@@ -153,10 +153,13 @@ bool ExportActions::exportMesh(const QString& path) {
   } catch (const std::exception& e) {
     return fail(path, tr("Could not export the mesh to %1:\n%2").arg(path, e.what()));
   }
-  const MeshRequest request{views_.threshold(), std::nullopt};
-  start(tr("mesh"), path, [map, request, file = path.toStdString()](Progress& progress) {
+  // What the map view shows: its threshold, its hidden ceiling, its colour map.
+  const MeshRequest request{views_.threshold(), std::nullopt, views_.maxHeight()};
+  MeshExportOptions options;
+  options.color_map = views_.colorMap();
+  start(tr("mesh"), path, [map, request, options, file = path.toStdString()](Progress& progress) {
     const BuiltMesh built = buildExportMesh(*map, request, file, progress);
-    return writeExportMesh(built, file, MeshExportOptions{}, progress);
+    return writeExportMesh(built, file, options, progress);
   });
   return true;
 }
@@ -191,8 +194,9 @@ bool ExportActions::exportCloud(const QString& path) {
         tr("Could not export the cloud to %1: the file must end in .pcd, .ply or .xyz.").arg(path));
   }
   const std::string origin = "stop " + std::to_string(step) + ", world frame";
-  start(tr("cloud"), path, [cloud, origin, file = path.toStdString()](Progress& progress) {
-    return exportCloudFile(*cloud, file, origin, progress);
+  const std::optional<double> max_z = views_.maxHeight();  // as the cloud view shows it
+  start(tr("cloud"), path, [cloud, origin, max_z, file = path.toStdString()](Progress& progress) {
+    return exportCloudFile(*cloud, file, origin, progress, max_z);
   });
   return true;
 }
@@ -227,8 +231,9 @@ bool ExportActions::exportCells(const QString& path) {
   if (extensionOf(path) != ".csv")
     return fail(path, tr("Could not export the cells to %1: the file must end in .csv.").arg(path));
   const ProbabilityRange range = views_.threshold();
-  start(tr("cells"), path, [map, range, file = path.toStdString()](Progress& progress) {
-    const std::vector<VoxelKey> cells = selectExportCells(*map, range, file, progress);
+  const std::optional<double> max_z = views_.maxHeight();  // the cells the map view shows
+  start(tr("cells"), path, [map, range, max_z, file = path.toStdString()](Progress& progress) {
+    const std::vector<VoxelKey> cells = selectExportCells(*map, range, file, progress, max_z);
     return exportCellsFile(*map, cells, range, file, progress);
   });
   return true;

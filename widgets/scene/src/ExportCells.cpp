@@ -70,10 +70,13 @@ std::string describeRange(const ProbabilityRange& range) {
          shortNumber(range.max) + "]";
 }
 
-std::vector<VoxelKey> selectCells(const VoxelGrid& grid, const ProbabilityRange& range) {
+std::vector<VoxelKey> selectCells(const VoxelGrid& grid, const ProbabilityRange& range,
+                                  std::optional<double> max_z) {
   std::vector<VoxelKey> keys;
   const double tau = grid.options().tau;
   grid.forEachCell([&](const VoxelKey& key, float log_odds) {
+    if (max_z && grid.centerOf(key).z() > *max_z)
+      return;
     if (range.contains(probabilityOf(log_odds, tau)))
       keys.push_back(key);
   });

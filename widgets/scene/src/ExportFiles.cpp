@@ -52,7 +52,7 @@ BuiltMesh buildExportMesh(const VoxelGrid& grid, const MeshRequest& request,
                  " triangles";
   } else {
     progress.update(0.0, "cell faces");
-    built.mesh = buildCellFaceMesh(grid, request.range);
+    built.mesh = buildCellFaceMesh(grid, request.range, request.max_z);
     if (built.mesh.empty()) {
       throw InvalidArgument("no observed cell with " + describeRange(request.range) +
                             " (the map's p lie in " + observedRangeText(grid) +
@@ -86,13 +86,24 @@ std::string exportVolumeFile(const VoxelGrid& grid, const std::string& path, Pro
 }
 
 std::string exportCloudFile(const Cloud& cloud, const std::string& path, const std::string& origin,
-                            Progress& progress) {
-  if (cloud.hitCount() == 0)
+                            Progress& progress, std::optional<double> max_z) {
+  Cloud below;
+  if (max_z) {
+    const bool intensity = cloud.intensities.size() == cloud.points.size();
+    for (std::size_t i = 0; i < cloud.points.size(); ++i) {
+      if (cloud.kinds[i] == BeamKind::Hit && cloud.points[i].z() <= *max_z) {
+        below.add(cloud.points[i], cloud.origins[i], BeamKind::Hit,
+                  intensity ? cloud.intensities[i] : 0.0f, intensity);
+      }
+    }
+  }
+  const Cloud& written = max_z ? below : cloud;
+  if (written.hitCount() == 0)
     throw InvalidArgument("the input has no points; nothing to write to '" + path + "'");
   progress.update(1.0, "writing cloud");
-  writePointCloud(path, cloud);
-  return "wrote " + path + " (" + std::to_string(cloud.hitCount()) + " points of " + origin + ", " +
-         fileSizeText(path) + ")";
+  writePointCloud(path, written);
+  return "wrote " + path + " (" + std::to_string(written.hitCount()) + " points of " + origin +
+         (max_z ? ", below the hidden ceiling" : "") + ", " + fileSizeText(path) + ")";
 }
 
 std::string exportMapFile(const VoxelGrid& grid, const std::string& path, Progress& progress) {
@@ -112,9 +123,10 @@ std::string exportMapFile(const VoxelGrid& grid, const std::string& path, Progre
 }
 
 std::vector<VoxelKey> selectExportCells(const VoxelGrid& grid, const ProbabilityRange& range,
-                                        const std::string& path, Progress& progress) {
+                                        const std::string& path, Progress& progress,
+                                        std::optional<double> max_z) {
   progress.update(0.0, "selecting cells");
-  std::vector<VoxelKey> cells = selectCells(grid, range);
+  std::vector<VoxelKey> cells = selectCells(grid, range, max_z);
   if (cells.empty()) {
     throw InvalidArgument("no observed cell with " + describeRange(range) +
                           " (the map's p lie in " + observedRangeText(grid) +

@@ -84,9 +84,11 @@ SurfaceMesh surfaceMeshOf(vtkPolyData& poly, int face_size) {
 
 }  // namespace
 
-SurfaceMesh buildCellFaceMesh(const VoxelGrid& grid, const ProbabilityRange& range) {
+SurfaceMesh buildCellFaceMesh(const VoxelGrid& grid, const ProbabilityRange& range,
+                              std::optional<double> max_z) {
   VoxelSelection selection;
   selection.range = range;
+  selection.max_z = max_z;
   const vtkSmartPointer<vtkPolyData> poly = buildVoxelFaceMesh(grid, selection);
   return surfaceMeshOf(*poly, 4);
 }

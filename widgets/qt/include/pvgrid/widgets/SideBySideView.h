@@ -45,6 +45,8 @@ class SideBySideView : public QWidget {
   void setContextVisible(bool free, bool unknown);
   /// Hides cells and points above this height (metres; none: all), e.g. a room's ceiling.
   void setMaxHeight(std::optional<double> max_z);
+  /// The height above which nothing is shown (none: all).
+  std::optional<double> maxHeight() const { return max_z_; }
   /// Colours both views (the cloud's heights, the cells' p) and, through colorMapChanged(), the
   /// slice and the gradient layers with `color_map` (viridis by default).
   void setColorMap(ColorMapName color_map);

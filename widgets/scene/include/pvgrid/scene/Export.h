@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,7 +32,10 @@ std::string describeRange(const ProbabilityRange& range);
 
 /// The observed cells of `grid` with p in `range` (never-observed cells are never taken), sorted
 /// by key (z, then y, then x: x fastest), so that every export lists them in the same order.
-std::vector<VoxelKey> selectCells(const VoxelGrid& grid, const ProbabilityRange& range);
+/// With `max_z`, only cells whose centre lies at or below that height (the views' hidden
+/// ceiling).
+std::vector<VoxelKey> selectCells(const VoxelGrid& grid, const ProbabilityRange& range,
+                                  std::optional<double> max_z = std::nullopt);
 
 /// A polygon mesh with the occupancy probability at every vertex. All faces have face_size
 /// vertices (3: triangles, 4: quads), wound counter-clockwise seen from outside.
@@ -58,8 +62,9 @@ struct SurfaceMesh {
 /// The exposed faces of the observed cells with p in `range` (a face is exposed when the cell
 /// across it is not selected) as quads, wound outward; every vertex carries its cell's p
 /// (vertices are shared between faces of equal p only). Two face-adjacent cells give 10 quads.
-/// Empty when no cell is selected.
-SurfaceMesh buildCellFaceMesh(const VoxelGrid& grid, const ProbabilityRange& range);
+/// Empty when no cell is selected. With `max_z`, the cells whose centre lies at or below it.
+SurfaceMesh buildCellFaceMesh(const VoxelGrid& grid, const ProbabilityRange& range,
+                              std::optional<double> max_z = std::nullopt);
 
 /// The iso-surface p = level (0 < level < 1) of `volume` (vtkFlyingEdges3D, unknown cells at the
 /// prior 0.5) as triangles, p = level at every vertex. Throws InvalidArgument for a level

@@ -29,6 +29,8 @@ struct MeshRequest {
   ProbabilityRange range;
   /// The iso-surface p = iso of the dense probability field instead of cell faces.
   std::optional<double> iso;
+  /// Cell faces only of cells whose centre lies at or below this height (a hidden ceiling).
+  std::optional<double> max_z;
 };
 
 /// A mesh ready to write and how it was made (for the summary line).
@@ -57,19 +59,22 @@ std::string exportVolumeFile(const VoxelGrid& grid, const std::string& path,
 /// Writes the hits of `cloud` (.pcd, .ply, .xyz by extension); `origin` says where they come
 /// from in the summary line ("8 stops, world frame"). Throws InvalidArgument when the cloud has
 /// no hit.
+/// With `max_z`, only the hits at or below that height (a hidden ceiling).
 std::string exportCloudFile(const Cloud& cloud, const std::string& path, const std::string& origin,
-                            Progress& progress = nullProgress());
+                            Progress& progress = nullProgress(),
+                            std::optional<double> max_z = std::nullopt);
 
 /// Writes `grid` as a map file by extension: .pvg (everything), .bt (occupied / free) or .ot
 /// (log-odds). Throws InvalidArgument for another extension; returns the summary line.
 std::string exportMapFile(const VoxelGrid& grid, const std::string& path,
                           Progress& progress = nullProgress());
 
-/// The cells of a cell list for the file `path`: selectCells(grid, range). Throws
+/// The cells of a cell list for the file `path`: selectCells(grid, range, max_z). Throws
 /// InvalidArgument when none is selected.
 std::vector<VoxelKey> selectExportCells(const VoxelGrid& grid, const ProbabilityRange& range,
                                         const std::string& path,
-                                        Progress& progress = nullProgress());
+                                        Progress& progress = nullProgress(),
+                                        std::optional<double> max_z = std::nullopt);
 
 /// Writes `cells` (selected by `range`) as CSV (writeCellsCsv); returns the summary line.
 std::string exportCellsFile(const VoxelGrid& grid, const std::vector<VoxelKey>& cells,
