@@ -320,6 +320,45 @@ class TestVoxelScene : public QObject {
     QVERIFY(!built.coloring);
   }
 
+  void coincidentEstimatesShowThePosteriorsColour() {
+    // Prior, measurement and posterior at one place: the posterior's green must show, not a
+    // z-fought mix of orange, blue and green.
+    auto stops = std::make_shared<std::vector<TrajectoryStop>>(1);
+    PoseWithCovariance pose;
+    pose.mean = Pose::identity();
+    (*stops)[0].prior = pose;
+    (*stops)[0].measurement = pose;
+    (*stops)[0].posterior = pose;
+    SceneSpec scene;
+    TrajectoryLayer layer;
+    layer.stops = stops;
+    layer.marker_radius = 0.5;
+    scene.trajectories.push_back(layer);
+    scene.camera = CameraPreset::Top;
+    scene.show_axes = false;
+    scene.show_scalar_bar = false;
+    RenderOptions options;
+    options.width = 120;
+    options.height = 120;
+    const RgbImage image = renderImage({scene}, options);
+    const Rgb green = layer.posterior_color;
+    int posterior = 0;
+    int other = 0;
+    for (int y = 40; y < 80; ++y) {
+      for (int x = 40; x < 80; ++x) {
+        const std::uint8_t* c = image.at(x, y);
+        if (int(c[0]) + int(c[1]) + int(c[2]) == 3 * 255)
+          continue;  // background
+        // Shaded green: green the largest channel, as in the posterior's colour.
+        const bool is_green = c[1] > c[0] && c[1] > c[2];
+        (is_green ? posterior : other) += 1;
+      }
+    }
+    QVERIFY2(green.g > green.r && green.g > green.b, "the posterior colour is green");
+    QVERIFY2(posterior > 1000 && other == 0,
+             qPrintable(QString("%1 green, %2 other").arg(posterior).arg(other)));
+  }
+
   void sliceQuadLiesOnThePlane() {
     const auto grid = gridWith(cube({0, 0, 0}, 4));
     for (const Eigen::Vector3d& normal :

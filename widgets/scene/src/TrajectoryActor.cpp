@@ -111,12 +111,16 @@ LayerProps buildTrajectoryActors(const TrajectoryLayer& layer, double scene_exte
   sphere->SetRadius(1.0);
   sphere->SetThetaResolution(24);
   sphere->SetPhiResolution(16);
+  // Markers of one stop often coincide (a match within millimetres of its prior): equal spheres
+  // z-fought into mixed colours. The posterior's is the largest, so where they coincide its
+  // green shows, and the others show where they lie apart.
   const struct {
     const std::optional<PoseWithCovariance> TrajectoryStop::*estimate;
     Rgb color;
-  } kinds[] = {{&TrajectoryStop::prior, layer.prior_color},
-               {&TrajectoryStop::measurement, layer.measurement_color},
-               {&TrajectoryStop::posterior, layer.posterior_color}};
+    double marker_scale;
+  } kinds[] = {{&TrajectoryStop::prior, layer.prior_color, 0.7},
+               {&TrajectoryStop::measurement, layer.measurement_color, 0.85},
+               {&TrajectoryStop::posterior, layer.posterior_color, 1.0}};
   for (const TrajectoryStop& stop : stops) {
     for (const auto& kind : kinds) {
       const std::optional<PoseWithCovariance>& estimate = stop.*(kind.estimate);
@@ -124,8 +128,11 @@ LayerProps buildTrajectoryActors(const TrajectoryLayer& layer, double scene_exte
         continue;
       Ellipsoid marker;
       marker.center = estimate->mean.position;
-      marker.radii = Eigen::Vector3d::Constant(radius);
+      marker.radii = Eigen::Vector3d::Constant(radius * kind.marker_scale);
       out.props.push_back(unitSphereActor(sphere, ellipsoidTransform(marker), kind.color, 1.0));
+      // The markers are drawn, so the camera must take them in (one stop alone: a point).
+      out.bounds.extend(marker.center - marker.radii);
+      out.bounds.extend(marker.center + marker.radii);
       if (!layer.show_ellipsoids)
         continue;
       const Ellipsoid e = covarianceEllipsoid(*estimate, layer.sigma_scale);
