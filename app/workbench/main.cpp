@@ -199,6 +199,7 @@ int main(int argc, char** argv) {
   }
   if (slice_plane) {
     window.slicePanel().setPlane(slice_plane->point, slice_plane->normal);
+    window.slicePanel().setShownIn3D(true);  // a slice asked for is drawn in the map view too
     if (scripted)
       window.slicePanel().waitForSlice();
   }

@@ -109,8 +109,16 @@ class TestSlicePanel : public QObject {
     view_2d_->show();
     QVERIFY(QTest::qWaitForWindowExposed(views_.get()));
     QVERIFY(QTest::qWaitForWindowExposed(view_2d_.get()));
+    // Both are off at first: the map view shows the map alone.
+    QVERIFY(!panel_->isShownIn3D());
+    QVERIFY(!panel_->isPlaneHandleShown());
     session_->setMap(map_a_, "a.pvg");
     QVERIFY(panel_->waitForSlice());
+    QVERIFY(views_->mapView().overlay("slice").slices.empty());
+    QVERIFY(!panel_->planeWidget().isVisible());
+    QVERIFY(panel_->currentSlice() != nullptr);  // the 2D view has it all the same
+    panel_->setShownIn3D(true);
+    panel_->setPlaneHandleShown(true);
   }
 
   void firstMapIsSlicedHorizontallyThroughItsCentre() {

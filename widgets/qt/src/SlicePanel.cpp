@@ -75,11 +75,13 @@ SlicePanel::SlicePanel(WorkbenchSession& session, SideBySideView& views, SliceVi
   guardValueBox(offset_);
   layout->addWidget(offset_);
   show_3d_ = new QCheckBox(tr("Show in 3D"), this);
-  show_3d_->setChecked(true);
+  // Off at first: over the map view the slice hides what lies below it (the floor, the
+  // trajectory) and keeps the view full when the threshold selects nothing.
+  show_3d_->setChecked(false);
   layout->addWidget(show_3d_);
   show_widget_ = new QCheckBox(tr("Plane handle in the map view"), this);
   show_widget_->setToolTip(tr("Drag the plane to move it, its arrow to rotate it"));
-  show_widget_->setChecked(true);
+  show_widget_->setChecked(false);  // its translucent plane washes out the colours under it
   layout->addWidget(show_widget_);
   info_ = new QLabel(this);
   info_->setWordWrap(true);
@@ -199,6 +201,14 @@ void SlicePanel::setShownIn3D(bool shown) {
 
 bool SlicePanel::isShownIn3D() const {
   return shown_in_3d_;
+}
+
+void SlicePanel::setPlaneHandleShown(bool shown) {
+  show_widget_->setChecked(shown);  // toggled() refreshes the overlay
+}
+
+bool SlicePanel::isPlaneHandleShown() const {
+  return show_widget_->isChecked();
 }
 
 bool SlicePanel::waitForSlice(int timeout_ms) {

@@ -62,8 +62,12 @@ class SlicePanel : public QWidget {
   std::pair<double, double> offsetRange() const;
   /// Draws the slice over the map view (and the plane widget), or not.
   void setShownIn3D(bool shown);
-  /// True when the slice is drawn over the map view.
+  /// True when the slice is drawn over the map view (off at first).
   bool isShownIn3D() const;
+  /// Entry point: shows the plane widget in the map view, or hides it (off at first).
+  void setPlaneHandleShown(bool shown);
+  /// True when the plane widget is asked for (it shows while there is a map).
+  bool isPlaneHandleShown() const;
 
   /// A point of the plane, metres.
   const Eigen::Vector3d& planePoint() const { return point_; }
@@ -102,7 +106,7 @@ class SlicePanel : public QWidget {
   Eigen::Vector3d normal_ = Eigen::Vector3d::UnitZ();
   bool has_plane_ = false;
   bool new_source_ = true;
-  bool shown_in_3d_ = true;
+  bool shown_in_3d_ = false;
 
   QButtonGroup* presets_ = nullptr;
   QSlider* slider_ = nullptr;
