@@ -221,6 +221,45 @@ class TestExportActions : public QObject {
     }
   }
 
+  void scaledScreenshotsScaleTheTextAndThePoints() {
+    // At scale 2 the title and the cloud's points must be twice as large, as on a screen twice
+    // as dense (they used to keep their 1x pixel size over the bigger picture).
+    SceneView view;
+    SceneSpec spec = views_->cloudScene(1);
+    spec.show_axes = false;
+    spec.show_scalar_bar = false;
+    view.resize(300, 200);
+    view.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&view));
+    view.showScene(spec, true);
+    const auto dark = [](const QImage& image, int rows) {
+      int n = 0;  // the title's dark pixels in the top rows, left half
+      for (int y = 0; y < rows; ++y)
+        for (int x = 0; x < image.width() / 2; ++x)
+          n += qGray(image.pixel(x, y)) < 128 ? 1 : 0;
+      return n;
+    };
+    const auto drawn = [](const QImage& image) {
+      int n = 0;
+      for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x)
+          n += image.pixelColor(x, y) != QColor(Qt::white) ? 1 : 0;
+      return n;
+    };
+    const QImage one = renderViewImage(view, 1.0);
+    const QImage two = renderViewImage(view, 2.0);
+    QCOMPARE(two.size(), one.size() * 2);
+    const int title_one = dark(one, 20);
+    const int title_two = dark(two, 40);
+    QVERIFY2(title_one > 20 && title_two > 3 * title_one,
+             qPrintable(QString("title %1 -> %2 pixels").arg(title_one).arg(title_two)));
+    QVERIFY2(drawn(two) > 3 * drawn(one),
+             qPrintable(QString("drawn %1 -> %2 pixels").arg(drawn(one)).arg(drawn(two))));
+    // The view itself is as it was.
+    const QImage again = renderViewImage(view, 1.0);
+    QCOMPARE(dark(again, 20), title_one);
+  }
+
   void scaledViewScreenshotIsRenderedAgain() {
     // A view of its own (no decorations) at 300 x 200, then the same view at 600 x 400.
     SceneView view;

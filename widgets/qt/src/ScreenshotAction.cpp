@@ -8,17 +8,27 @@
 #include <QSaveFile>
 #include <QWidget>
 
+#include <vtkActor.h>
 #include <vtkDataArray.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
+#include <vtkProp.h>
+#include <vtkPropCollection.h>
+#include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkRendererCollection.h>
+#include <vtkScalarBarActor.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
 #include <vtkWindowToImageFilter.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <utility>
+#include <vector>
 
 #include "pvgrid/widgets/SceneView.h"
 
@@ -46,6 +56,67 @@ QImage toQImage(vtkImageData& data) {
   return image;
 }
 
+/// While it lives, the text, point sizes and line widths of every prop of `window` are
+/// `factor` times larger: the tiles of a magnified screenshot draw the view as a screen `factor`
+/// times denser would, not with 1x text and 1-pixel points over a bigger picture.
+class MagnifiedDecorations {
+ public:
+  MagnifiedDecorations(vtkRenderWindow& window, int factor) {
+    if (factor <= 1)
+      return;
+    vtkRendererCollection* renderers = window.GetRenderers();
+    renderers->InitTraversal();
+    while (vtkRenderer* renderer = renderers->GetNextItem()) {
+      vtkPropCollection* props = renderer->GetViewProps();
+      props->InitTraversal();
+      while (vtkProp* prop = props->GetNextProp()) {
+        if (auto* text = vtkTextActor::SafeDownCast(prop)) {
+          scale(text->GetTextProperty(), factor);
+        } else if (auto* bar = vtkScalarBarActor::SafeDownCast(prop)) {
+          scale(bar->GetTitleTextProperty(), factor);
+          scale(bar->GetLabelTextProperty(), factor);
+          widths_.push_back({bar, bar->GetVerticalTitleSeparation()});
+          bar->SetVerticalTitleSeparation(bar->GetVerticalTitleSeparation() * factor);
+        } else if (auto* actor = vtkActor::SafeDownCast(prop)) {
+          vtkProperty* property = actor->GetProperty();
+          properties_.push_back({property, property->GetPointSize(), property->GetLineWidth()});
+          property->SetPointSize(property->GetPointSize() * factor);
+          property->SetLineWidth(property->GetLineWidth() * factor);
+        }
+      }
+    }
+  }
+  ~MagnifiedDecorations() {
+    for (const auto& [text, size] : fonts_)
+      text->SetFontSize(size);
+    for (const auto& [bar, separation] : widths_)
+      bar->SetVerticalTitleSeparation(separation);
+    for (const auto& p : properties_) {
+      p.property->SetPointSize(p.point_size);
+      p.property->SetLineWidth(p.line_width);
+    }
+  }
+  MagnifiedDecorations(const MagnifiedDecorations&) = delete;
+  MagnifiedDecorations& operator=(const MagnifiedDecorations&) = delete;
+
+ private:
+  void scale(vtkTextProperty* text, int factor) {
+    if (!text)
+      return;
+    fonts_.push_back({text, text->GetFontSize()});
+    text->SetFontSize(text->GetFontSize() * factor);
+  }
+
+  struct SavedProperty {
+    vtkProperty* property;
+    float point_size;
+    float line_width;
+  };
+  std::vector<std::pair<vtkTextProperty*, int>> fonts_;
+  std::vector<std::pair<vtkScalarBarActor*, int>> widths_;
+  std::vector<SavedProperty> properties_;
+};
+
 QString writeImage(const QImage& image, const QString& path) {
   if (image.isNull())
     return QObject::tr("nothing to capture for '%1'").arg(path);
@@ -69,14 +140,18 @@ QImage renderViewImage(SceneView& view, double scale) {
   if (!window)
     return {};
   const int magnification = std::max(1, static_cast<int>(std::ceil(scale - 1e-9)));
-  vtkNew<vtkWindowToImageFilter> filter;
-  filter->SetInput(window);
-  filter->SetScale(magnification, magnification);
-  filter->SetInputBufferTypeToRGB();
-  filter->ReadFrontBufferOff();
-  filter->ShouldRerenderOn();
-  filter->Update();
-  QImage image = toQImage(*filter->GetOutput());
+  QImage image;
+  {
+    const MagnifiedDecorations magnified(*window, magnification);
+    vtkNew<vtkWindowToImageFilter> filter;
+    filter->SetInput(window);
+    filter->SetScale(magnification, magnification);
+    filter->SetInputBufferTypeToRGB();
+    filter->ReadFrontBufferOff();
+    filter->ShouldRerenderOn();
+    filter->Update();
+    image = toQImage(*filter->GetOutput());
+  }
   // The tiles moved the camera; draw the view as it was.
   view.render();
   if (!image.isNull() && magnification != scale) {
