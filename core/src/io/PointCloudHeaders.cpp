@@ -196,6 +196,13 @@ void checkPcdHeader(const std::string& path) {
       h.fail(std::to_string(points) + " points as the header says",
              std::to_string(rows) + " (truncated?)");
     }
+    while (h.next(values)) {
+      if (!values.empty()) {
+        h.fail("the end of the file after the " + std::to_string(points) +
+                   " points the header announces",
+               "another row (a wrong WIDTH / POINTS?)");
+      }
+    }
   }
   if (data == "binary_compressed") {
     unsigned compressed = 0, uncompressed = 0;
@@ -218,6 +225,13 @@ void checkPlyHeader(const std::string& path) {
   bool ended = false;
   unsigned long long element_count = 0;
   bool in_element = false;
+  // Each element's name, row count and properties (true: a list), for the ASCII rows.
+  struct Element {
+    std::string name;
+    unsigned long long count = 0;
+    std::vector<bool> lists;
+  };
+  std::vector<Element> elements;
   while (h.next(words)) {
     if (words.empty())
       continue;
@@ -239,6 +253,7 @@ void checkPlyHeader(const std::string& path) {
         h.fail("element NAME COUNT", "another element line");
       element_count = wholeNumber(h, words[2], "the element count");
       in_element = true;
+      elements.push_back({words[1], element_count, {}});
     } else if (key == "property") {
       if (!in_element)
         h.fail("an element line before its properties", "a property");
@@ -248,11 +263,13 @@ void checkPlyHeader(const std::string& path) {
         }
         if (element_count > 0)
           fixed_size = false;
+        elements.back().lists.push_back(true);
       } else if (words.size() == 3) {
         const std::size_t size = plyTypeSize(words[1]);
         if (size == 0)
           h.fail("a PLY property type (float, uchar, ...)", describeText(words[1]));
         data_bytes += size * element_count;
+        elements.back().lists.push_back(false);
       } else {
         h.fail("property TYPE NAME or property list COUNT_TYPE ITEM_TYPE NAME", "another line");
       }
@@ -271,6 +288,47 @@ void checkPlyHeader(const std::string& path) {
     throw ParseError(path, h.line(), 0,
                      std::to_string(data_bytes) + " bytes of binary elements after end_header",
                      std::to_string(h.remaining()) + " bytes (truncated?)");
+  }
+  if (format == "ascii") {
+    // PCL skips a word that is not a number and reads short or long rows without a word about
+    // the line: every row is checked here, element by element, lists by their counts.
+    for (const Element& element : elements) {
+      for (unsigned long long row = 0; row < element.count; ++row) {
+        if (!h.next(words)) {
+          h.fail(std::to_string(element.count) + " " + element.name + " rows as the header says",
+                 std::to_string(row) + " (truncated?)");
+        }
+        std::size_t at = 0;
+        const auto value = [&](const char* what) {
+          if (at >= words.size())
+            h.fail(std::string("a ") + what + " of element '" + element.name + "'",
+                   "the end of the row (too few values)");
+          const std::string& w = words[at++];
+          if (!parseNumber(w) && w != "nan" && w != "NaN")
+            h.fail("a number", describeText(w));
+          return w;
+        };
+        for (const bool list : element.lists) {
+          if (!list) {
+            value("value");
+            continue;
+          }
+          const unsigned long long n = wholeNumber(h, value("list count"), "a list count");
+          for (unsigned long long k = 0; k < n; ++k)
+            value("list item");
+        }
+        if (at != words.size()) {
+          h.fail(std::to_string(at) + " values in a row of element '" + element.name + "'",
+                 std::to_string(words.size()));
+        }
+      }
+    }
+    while (h.next(words)) {
+      if (!words.empty()) {
+        h.fail("the end of the file after the elements the header announces",
+               "another row (a wrong element count?)");
+      }
+    }
   }
 }
 
