@@ -63,12 +63,18 @@ int runEval(const ParsedArgs& args) {
     if (json) {
       for (const StepRecord& r : session.records()) {
         nlohmann::ordered_json j;
+        // The keys of build --filter's per-stop objects, in their order (the map's blocks and
+        // bytes after each step are not kept by a run over all stops).
         j["stop"] = r.stop;
+        j["name"] = dataset->stops[static_cast<std::size_t>(r.stop)].name;
         j["points"] = r.points;
+        j["beams"] = r.integration.beams;
+        j["skipped_beams"] = r.integration.skipped_beams;
         j["occupied"] = r.cells.occupied;
         j["free"] = r.cells.free;
         j["integrate_ms"] = r.timings.integration_ms;
         j["compression"] = r.compression.log10_ratio;
+        j["ray_steps"] = r.integration.ray_steps;
         addStepFields(j, r);
         std::cout << j.dump() << "\n" << std::flush;
       }

@@ -110,10 +110,16 @@ int runInfo(const ParsedArgs& args) {
               << bounds.min.y() << ", " << bounds.min.z() << "] .. [" << bounds.max.x() << ", "
               << bounds.max.y() << ", " << bounds.max.z() << "] m\n";
   }
-  std::cout << std::defaultfloat << "  sensor:     " << sensor.name << ", " << sensor.beams
-            << " beams over " << radToDeg(sensor.angleMax() - sensor.angle_min) << " deg, "
-            << sensor.range_min << "-" << sensor.range_max << " m\n"
-            << "  truth:      " << (dataset.hasTruth() ? "poses" : "none")
+  if (dataset.kind == DatasetKind::Cloud) {
+    // A plain cloud has no scanner: its points are all taken as hits, whatever their range.
+    std::cout << "  sensor:     none (a point cloud: every point is a hit, cast from the "
+                 "origin or from build's --origin)\n";
+  } else {
+    std::cout << std::defaultfloat << "  sensor:     " << sensor.name << ", " << sensor.beams
+              << " beams over " << radToDeg(sensor.angleMax() - sensor.angle_min) << " deg, "
+              << sensor.range_min << "-" << sensor.range_max << " m\n";
+  }
+  std::cout << "  truth:      " << (dataset.hasTruth() ? "poses" : "none")
             << (dataset.scene ? " + scene" : "") << "\n";
   for (std::size_t k = 0; k < dataset.stops.size(); ++k) {
     std::cout << "  [" << k << "] " << dataset.stops[k].name << ": " << summaries[k].points

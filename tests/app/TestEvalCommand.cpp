@@ -102,6 +102,30 @@ class TestEvalCommand : public QObject {
     QVERIFY(QFile::exists(map));
   }
 
+  void evalPrintsTheKeysOfBuildWithFilterPerStop() {
+    // The same objects as build --filter, less the per-step blocks and bytes.
+    const QString input = sampleSubset(3);
+    const QString dir = QString::fromStdString(pvgrid::test::temporaryDirectory("eval-json"));
+    const pvgrid::test::CliRun eval = pvgrid::test::runPvgrid(
+        {"eval", input, "--filters", "odometry", "--report", dir + "/report", "--json"});
+    QVERIFY2(eval.exit_code == 0, qPrintable(eval.err));
+    const pvgrid::test::CliRun build = pvgrid::test::runPvgrid(
+        {"build", input, "--out", dir + "/map.pvg", "--filter", "odometry", "--json"});
+    QVERIFY2(build.exit_code == 0, qPrintable(build.err));
+    const QVector<QJsonObject> e = pvgrid::test::jsonLines(eval.out);
+    const QVector<QJsonObject> b = pvgrid::test::jsonLines(build.out);
+    QCOMPARE(e.size(), 4);
+    QCOMPARE(b.size(), 4);
+    for (int k = 0; k < 3; ++k) {
+      QStringList expected = b[k].keys();
+      expected.removeAll("blocks");
+      expected.removeAll("bytes");
+      QCOMPARE(e[k].keys(), expected);
+      for (const char* key : {"stop", "name", "points", "beams", "ray_steps", "occupied"})
+        QCOMPARE(e[k][key], b[k][key]);
+    }
+  }
+
   void evalWritesAnHtmlReportWithPlotsAndAMarkdownTwin() {
     const QString input = sampleSubset(3);
     const QString dir =
