@@ -135,8 +135,18 @@ int runRender(const ParsedArgs& args) {
     views = parseViews(map_file || steps || side_by_side ? "voxels" : "cloud");
   }
   bool need_map = false;
-  for (const ViewInfo& v : views)
+  bool draws_cloud = side_by_side;
+  for (const ViewInfo& v : views) {
     need_map = need_map || v.needs_map;
+    draws_cloud = draws_cloud || std::string(v.name) == "cloud";
+  }
+  for (const char* option : {"color-by", "point-size"}) {
+    if (args.has(option) && !draws_cloud) {
+      throw InvalidArgument(std::string("--") + option +
+                            " applies to the raw cloud (--view cloud or --side-by-side), which "
+                            "this picture does not draw");
+    }
+  }
 
   ViewData data;
   data.input = input_path;
