@@ -6,7 +6,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <iomanip>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -236,9 +235,11 @@ int runRender(const ParsedArgs& args) {
       ++stale;
     }
     if (stale > 0) {
+      char first[32];
+      std::snprintf(first, sizeof first, "step_%03d.png", last + 1);
       std::cout << "note: " << *out << " also holds " << stale
-                << (stale == 1 ? " image" : " images") << " of later steps (from step_"
-                << std::setw(3) << std::setfill('0') << last + 1 << ".png) from an earlier run\n";
+                << (stale == 1 ? " image" : " images") << " of later steps (from " << first
+                << ") from an earlier run\n";
     }
     return 0;
   }

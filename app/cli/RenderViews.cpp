@@ -16,6 +16,7 @@
 #include "pvgrid/analysis/PathPreview.h"
 #include "pvgrid/analysis/Streamline.h"
 #include "pvgrid/scene/AnalysisLayers.h"
+#include "pvgrid/scene/Export.h"
 
 namespace pvgrid::cli {
 namespace {
@@ -170,16 +171,17 @@ SceneSpec sliceScene(const ViewData& data, const ViewOptions& options) {
 
 SceneSpec isoScene(const ViewData& data, const ViewOptions& options) {
   const VoxelGrid& grid = mapOf(data, "iso");
-  const ProbabilityHistogram histogram = probabilityHistogram(grid, HistogramOptions{1});
-  if (histogram.observed == 0 || !(options.iso_p > histogram.min_p) ||
-      !(options.iso_p < histogram.max_p)) {
-    throw InvalidArgument("--iso " + fixed(options.iso_p) +
-                          ": the iso-surface is empty: the map's observed p lie in " +
-                          observedRangeText(histogram));
-  }
   IsoSurfaceLayer layer;
   layer.volume = denseVolumeOf(grid, options);
   layer.iso_p = options.iso_p;
+  // The level of the field the view draws (unknown cells at the prior 0.5): a level it never
+  // crosses gives an error, not a blank picture.
+  if (buildIsoSurfaceMesh(*layer.volume, options.iso_p).empty()) {
+    throw InvalidArgument("--iso " + fixed(options.iso_p) +
+                          ": the iso-surface is empty: the map's observed p lie in " +
+                          observedRangeText(probabilityHistogram(grid, HistogramOptions{1})) +
+                          ", unknown cells at 0.5");
+  }
   layer.color_map = mapOr(options);
   SceneSpec scene;
   scene.iso_surfaces.push_back(layer);

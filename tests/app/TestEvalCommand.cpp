@@ -293,6 +293,13 @@ class TestEvalCommand : public QObject {
     QVERIFY2(onto_file.err.contains("a folder of outputs is needed here"),
              qPrintable(onto_file.err));
     QVERIFY(onto_file.out.isEmpty());  // no filter ran
+    // "FILE/" and "FILE/report" are refused as early (a trailing slash used to slip through).
+    for (const QString& report : {file + "/", file + "/report"}) {
+      const pvgrid::test::CliRun below =
+          pvgrid::test::runPvgrid({"eval", sampleSubset(3), "--report", report});
+      QCOMPARE(below.exit_code, 1);
+      QVERIFY2(below.err.contains("is a file") && below.out.isEmpty(), qPrintable(below.err));
+    }
     const pvgrid::test::CliRun twice = pvgrid::test::runPvgrid(
         {"eval", sampleSubset(3), "--filters", "rbf,rbf", "--report", "/tmp/unused"});
     QCOMPARE(twice.exit_code, 1);

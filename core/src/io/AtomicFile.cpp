@@ -81,9 +81,25 @@ void checkWritableFile(const std::string& path) {
 }
 
 void checkWritableFolder(const std::string& path) {
-  std::error_code ec;
-  if (fs::exists(path, ec) && !fs::is_directory(path, ec))
-    throw FileError(path, "write", "it is a file, and a folder of outputs is needed here");
+  // "DIR/" and "DIR/." name DIR; a file anywhere along the path refuses it ("a-file/report").
+  fs::path target = fs::path(path).lexically_normal();
+  while (!target.empty() && (target.filename().empty() || target.filename() == "."))
+    target = target.parent_path();
+  for (fs::path at = target; !at.empty(); at = at.parent_path()) {
+    std::error_code ec;
+    const fs::file_status status = fs::status(at, ec);
+    if (ec == std::errc::not_a_directory)
+      continue;  // a file further up: named when the walk reaches it
+    if (fs::exists(status) && !fs::is_directory(status)) {
+      throw FileError(path, "write",
+                      at == target ? "it is a file, and a folder of outputs is needed here"
+                                   : "'" + at.string() + "' is a file, not a folder");
+    }
+    if (fs::exists(status))
+      return;  // an existing folder: the rest is created below it
+    if (at == at.parent_path())
+      return;
+  }
 }
 
 void writeFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write,

@@ -258,6 +258,37 @@ class TestExportActions : public QObject {
     // The view itself is as it was.
     const QImage again = renderViewImage(view, 1.0);
     QCOMPARE(dark(again, 20), title_one);
+
+    // With a scalar bar the camera looks off-axis (SetWindowCenter): the picture at scale 2 must
+    // be framed as at scale 1 (it came out shifted right by about 24 of 300 pixels).
+    SceneSpec with_bar = views_->mapScene(1);
+    with_bar.show_axes = false;
+    with_bar.title.clear();
+    view.showScene(with_bar, true);
+    const auto dataColumns = [](const QImage& image) {
+      // The first and last columns with a non-white pixel, left of the bar (the left 70 %).
+      int first = image.width();
+      int last = -1;
+      for (int y = 0; y < image.height(); ++y) {
+        for (int x = 0; x < image.width() * 7 / 10; ++x) {
+          if (image.pixelColor(x, y) != QColor(Qt::white)) {
+            first = std::min(first, x);
+            last = std::max(last, x);
+          }
+        }
+      }
+      return std::make_pair(first, last);
+    };
+    const auto [first_one, last_one] = dataColumns(renderViewImage(view, 1.0));
+    const auto [first_two, last_two] = dataColumns(renderViewImage(view, 2.0));
+    QVERIFY(last_one > first_one);
+    QVERIFY2(
+        std::abs(first_two / 2.0 - first_one) <= 2.0 && std::abs(last_two / 2.0 - last_one) <= 2.0,
+        qPrintable(QString("1x %1..%2, 2x %3..%4")
+                       .arg(first_one)
+                       .arg(last_one)
+                       .arg(first_two)
+                       .arg(last_two)));
   }
 
   void scaledViewScreenshotIsRenderedAgain() {

@@ -1,3 +1,4 @@
+#include <QAction>
 #include <QApplication>
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -210,9 +211,23 @@ class TestWorkbenchViews : public QObject {
     QTRY_VERIFY(min_box->hasFocus());
     min_box->selectAll();
     QTest::keyClicks(min_box, "0.6");
+    // A window shortcut on comma, as the Step menu's Previous: the box must not keep the key.
+    QAction first_step(threshold_.get());
+    first_step.setShortcut(QKeySequence(Qt::Key_Comma));
+    threshold_->addAction(&first_step);
+    QSignalSpy stepped(&first_step, &QAction::triggered);
+    const auto pressComma = [&] {  // as a key press arrives: at the focus widget, if any
+      QWidget* focus = QApplication::focusWidget();
+      QTest::keyClick(focus ? focus : threshold_.get(), Qt::Key_Comma);
+    };
+    pressComma();
+    QCOMPARE(stepped.count(), 0);  // while typing, a comma is text for the box
     QTest::keyClick(min_box, Qt::Key_Return);
     QCOMPARE(views_->threshold().min, 0.6);
     QVERIFY(!min_box->hasFocus());
+    pressComma();
+    QCOMPARE(stepped.count(), 1);
+    threshold_->removeAction(&first_step);
     threshold_->setRange(0.5, 1.0);
     threshold_->hide();
   }
@@ -381,6 +396,8 @@ class TestWorkbenchViews : public QObject {
     action.report_error = [&](const QString& message) {
       reported = true;
       QVERIFY2(message.contains("truncated"), qPrintable(message));
+      // As the error box's own event loop would: the dialog must not come back meanwhile.
+      QTest::qWait(1500);
       for (QProgressDialog* dialog : parent.findChildren<QProgressDialog*>())
         QVERIFY(!dialog->isVisible());
     };

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include <vtkActor.h>
+#include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
@@ -12,11 +13,13 @@
 #include <vtkImageData.h>
 #include <vtkLookupTable.h>
 #include <vtkMapper.h>
+#include <vtkMatrix4x4.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolygon.h>
 #include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
 #include <vtkUnsignedCharArray.h>
 
 #include "pvgrid/Error.h"
@@ -25,6 +28,7 @@
 #include "pvgrid/map/VoxelGrid.h"
 #include "pvgrid/offscreen/OffscreenRender.h"
 #include "pvgrid/scene/Export.h"
+#include "pvgrid/scene/vtk/Decorations.h"
 #include "pvgrid/scene/vtk/IsoSurface.h"
 #include "pvgrid/scene/vtk/MapActors.h"
 #include "pvgrid/scene/vtk/SceneBuilder.h"
@@ -452,23 +456,48 @@ class TestVoxelScene : public QObject {
       QVERIFY2(isBackground(image.width - 1, y), qPrintable(QString("label at row %1").arg(y)));
       QVERIFY(isBackground(image.width - 2, y));
     }
-    // The bar stands left of the labels; the cube's pixels stay left of the bar.
+    // The camera keeps the bar's share free: every corner of the data projects left of it,
+    // and the bar's left edge (where the labels' room was measured from) is right of the data.
     const SceneBuilder builder;
     vtkNew<vtkRenderer> renderer;
     const SceneSummary summary = builder.populate(*renderer, scene, 200, 150);
     QVERIFY(summary.scalar_bar_share > 0.16);
-    const int bar_left = static_cast<int>((1.0 - summary.scalar_bar_share) * image.width);
-    int data_right = 0;
-    for (int y = 0; y < image.height; ++y) {
-      for (int x = 0; x < bar_left; ++x) {
-        if (!isBackground(x, y))
-          data_right = std::max(data_right, x);
-      }
+    vtkMatrix4x4* projection = renderer->GetActiveCamera()->GetCompositeProjectionTransformMatrix(
+        200.0 / 150.0, -1.0, 1.0);
+    const Aabb& box = summary.bounds;
+    double right = -1.0;  // the largest viewport x of a data corner, 0..1
+    for (int corner = 0; corner < 8; ++corner) {
+      const double in[4] = {corner & 1 ? box.max.x() : box.min.x(),
+                            corner & 2 ? box.max.y() : box.min.y(),
+                            corner & 4 ? box.max.z() : box.min.z(), 1.0};
+      double out[4];
+      projection->MultiplyPoint(in, out);
+      right = std::max(right, 0.5 * (out[0] / out[3] + 1.0));
     }
-    QVERIFY2(data_right < bar_left, qPrintable(QString("%1 %2").arg(data_right).arg(bar_left)));
+    QVERIFY2(
+        right <= 1.0 - summary.scalar_bar_share + 1e-6,
+        qPrintable(
+            QString("data to %1, bar from %2").arg(right).arg(1.0 - summary.scalar_bar_share)));
     // A wide view keeps the usual 16 %.
     vtkNew<vtkRenderer> wide;
     QCOMPARE(builder.populate(*wide, scene, 800, 600).scalar_bar_share, 0.16);
+  }
+
+  void scalarBarLabelsStayApartOverANarrowRange() {
+    // Five labels over (0.97, 1] with two decimals read 1.00, 0.99, 0.98, 0.98, 0.97.
+    ScalarColoring coloring;
+    coloring.title = "p";
+    const auto format = [&](double min, double max) {
+      coloring.min = min;
+      coloring.max = max;
+      vtkSmartPointer<vtkProp> prop = buildScalarBar(coloring, Background::White, 12, 400);
+      return std::string(vtkScalarBarActor::SafeDownCast(prop)->GetLabelFormat());
+    };
+    QCOMPARE(format(0.5, 1.0), std::string("%.2f"));
+    QCOMPARE(format(-0.1, 2.25), std::string("%.2f"));
+    QCOMPARE(format(0.97, 1.0), std::string("%.3f"));
+    QCOMPARE(format(0.999, 1.0), std::string("%.4f"));
+    QCOMPARE(format(0.5, 0.5), std::string("%.2f"));
   }
 
   void renderedVoxelsShowTheirColourFromAbove() {

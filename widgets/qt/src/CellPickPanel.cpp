@@ -105,7 +105,7 @@ PickedCell CellPickPanel::pickAt(const QPoint& view_pixel) {
   // paths) and the translucent free / unknown hulls are looked through.
   const auto drawn = [&](const VoxelKey& k) {
     return map->cell(k).observed && range.contains(map->probability(k)) &&
-           (!max_z || map->centerOf(k).z() <= *max_z);
+           (!max_z || k.z <= highestCellAtOrBelow(*max_z, map->resolution()));
   };
   const auto accept = [&](const SurfaceHit& hit) {
     int axis = 0;

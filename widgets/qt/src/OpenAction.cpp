@@ -91,11 +91,10 @@ void OpenAction::open(const QString& path) {
   connect(watcher, &QFutureWatcher<LoadResult>::finished, this, [=] {
     const LoadResult result = watcher->result();
     watcher->deleteLater();
-    // Closed now, not only deleted later: the error box's event loop would keep the window-modal
-    // progress dialog on top of it, holding its input.
-    poll->stop();
-    dialog->hide();
-    dialog->deleteLater();
+    // Gone now, not deleted later: inside the error box's event loop the window-modal progress
+    // dialog stayed on top of it (or its show timer brought it back), holding the box's input.
+    delete dialog;  // with its poll timer; nothing of it runs after this slot
+
     if (!result.loaded()) {
       if (!progress->isCancelled())
         report_error(result.error);

@@ -9,6 +9,7 @@
 #include <QWidget>
 
 #include <vtkActor.h>
+#include <vtkCamera.h>
 #include <vtkDataArray.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
@@ -27,6 +28,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <set>
 #include <utility>
 #include <vector>
 
@@ -57,8 +59,9 @@ QImage toQImage(vtkImageData& data) {
 }
 
 /// While it lives, the text, point sizes and line widths of every prop of `window` are
-/// `factor` times larger: the tiles of a magnified screenshot draw the view as a screen `factor`
-/// times denser would, not with 1x text and 1-pixel points over a bigger picture.
+/// `factor` times larger, and every camera's window centre too: the tiles of a magnified
+/// screenshot draw the view as a screen `factor` times denser would, not with 1x text and
+/// 1-pixel points over a bigger picture, nor shifted.
 class MagnifiedDecorations {
  public:
   MagnifiedDecorations(vtkRenderWindow& window, int factor) {
@@ -67,6 +70,16 @@ class MagnifiedDecorations {
     vtkRendererCollection* renderers = window.GetRenderers();
     renderers->InitTraversal();
     while (vtkRenderer* renderer = renderers->GetNextItem()) {
+      // VTK's tiles add their own offsets to the camera's window centre without magnifying it,
+      // so a view shifted off-axis (room for the scalar bar) came out shifted by (factor - 1)
+      // times its offset: magnify it here.
+      vtkCamera* camera = renderer->GetActiveCamera();
+      if (camera && seen_.insert(camera).second) {
+        double center[2];
+        camera->GetWindowCenter(center);
+        cameras_.push_back({camera, center[0], center[1]});
+        camera->SetWindowCenter(center[0] * factor, center[1] * factor);
+      }
       vtkPropCollection* props = renderer->GetViewProps();
       props->InitTraversal();
       while (vtkProp* prop = props->GetNextProp()) {
@@ -79,6 +92,8 @@ class MagnifiedDecorations {
           bar->SetVerticalTitleSeparation(bar->GetVerticalTitleSeparation() * factor);
         } else if (auto* actor = vtkActor::SafeDownCast(prop)) {
           vtkProperty* property = actor->GetProperty();
+          if (!seen_.insert(property).second)
+            continue;  // shared by another actor: scaled once
           properties_.push_back({property, property->GetPointSize(), property->GetLineWidth()});
           property->SetPointSize(property->GetPointSize() * factor);
           property->SetLineWidth(property->GetLineWidth() * factor);
@@ -87,13 +102,15 @@ class MagnifiedDecorations {
     }
   }
   ~MagnifiedDecorations() {
-    for (const auto& [text, size] : fonts_)
-      text->SetFontSize(size);
-    for (const auto& [bar, separation] : widths_)
-      bar->SetVerticalTitleSeparation(separation);
-    for (const auto& p : properties_) {
-      p.property->SetPointSize(p.point_size);
-      p.property->SetLineWidth(p.line_width);
+    for (auto it = cameras_.rbegin(); it != cameras_.rend(); ++it)
+      it->camera->SetWindowCenter(it->x, it->y);
+    for (auto it = fonts_.rbegin(); it != fonts_.rend(); ++it)
+      it->first->SetFontSize(it->second);
+    for (auto it = widths_.rbegin(); it != widths_.rend(); ++it)
+      it->first->SetVerticalTitleSeparation(it->second);
+    for (auto it = properties_.rbegin(); it != properties_.rend(); ++it) {
+      it->property->SetPointSize(it->point_size);
+      it->property->SetLineWidth(it->line_width);
     }
   }
   MagnifiedDecorations(const MagnifiedDecorations&) = delete;
@@ -101,7 +118,7 @@ class MagnifiedDecorations {
 
  private:
   void scale(vtkTextProperty* text, int factor) {
-    if (!text)
+    if (!text || !seen_.insert(text).second)
       return;
     fonts_.push_back({text, text->GetFontSize()});
     text->SetFontSize(text->GetFontSize() * factor);
@@ -115,6 +132,13 @@ class MagnifiedDecorations {
   std::vector<std::pair<vtkTextProperty*, int>> fonts_;
   std::vector<std::pair<vtkScalarBarActor*, int>> widths_;
   std::vector<SavedProperty> properties_;
+  struct SavedCenter {
+    vtkCamera* camera;
+    double x;
+    double y;
+  };
+  std::vector<SavedCenter> cameras_;
+  std::set<const void*> seen_;  // every property scaled, each once
 };
 
 QString writeImage(const QImage& image, const QString& path) {

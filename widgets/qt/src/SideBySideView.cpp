@@ -184,7 +184,7 @@ void SideBySideView::showStep(int step, bool refit) {
     shown_cells_ = 0;
     if (map) {
       map->forEachCell([&](const VoxelKey& key, float log_odds) {
-        if (max_z_ && map->centerOf(key).z() > *max_z_)
+        if (max_z_ && key.z > highestCellAtOrBelow(*max_z_, map->resolution()))
           return;
         if (range_.contains(probabilityOf(log_odds, map->options().tau)))
           ++shown_cells_;

@@ -16,6 +16,7 @@
 
 #include "ValueBoxes.h"
 #include "pvgrid/analysis/DenseVolume.h"
+#include "pvgrid/dataset/Dataset.h"
 #include "pvgrid/map/VoxelGrid.h"
 #include "pvgrid/scene/SceneSpec.h"
 #include "pvgrid/sweep/Cloud.h"
@@ -147,6 +148,10 @@ Eigen::Vector3d SlicePanel::defaultPoint() const {
   if (bounds_.isEmpty())
     return point_;
   Eigen::Vector3d point = 0.5 * (bounds_.min + bounds_.max);
+  // A plain cloud's origins are where its rays are cast from, not a scanner: keep the centre.
+  const Dataset* dataset = session_.dataset();
+  if (!dataset || dataset->kind == DatasetKind::Cloud)
+    return point;
   const std::shared_ptr<const Cloud> cloud = session_.stopCloudWorld(session_.currentStep());
   if (!cloud || cloud->origins.empty())
     return point;
@@ -261,10 +266,7 @@ void SlicePanel::showResult(const SliceResult& result) {
     return;
   }
   slice_ = result.slice;
-  const SceneSpec& scene = views_.mapView().scene();
-  const ColorMapName color_map =
-      scene.voxels.empty() ? ColorMapName::Viridis : scene.voxels.front().color_map;
-  view_2d_.setSlice(slice_, color_map);
+  view_2d_.setSlice(slice_, views_.colorMap());
   if (slice_->isEmpty())
     view_2d_.setNote(tr("the plane misses the map"));
   refreshOverlay();

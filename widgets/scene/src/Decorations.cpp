@@ -59,9 +59,16 @@ Rgb backgroundColor(Background background) {
 
 namespace {
 
-/// The bar's label format: whole numbers for categories, two decimals otherwise.
-const char* labelFormat(const ScalarColoring& coloring) {
-  return coloring.categories > 1 ? "%.0f" : "%.2f";
+/// The bar's label format: whole numbers for categories; otherwise two decimals, or as many as
+/// keep its five labels apart (p in (0.97, 1]: 0.970, 0.978, ... instead of 0.98 twice).
+std::string labelFormat(const ScalarColoring& coloring) {
+  if (coloring.categories > 1)
+    return "%.0f";
+  const double step = (coloring.max - coloring.min) / 4.0;
+  int decimals = 2;
+  if (step > 0.0 && std::isfinite(step))
+    decimals = std::clamp(static_cast<int>(std::ceil(-std::log10(step))), 2, 6);
+  return "%." + std::to_string(decimals) + "f";
 }
 
 /// The top of the bar's value range (the last category's index for categories).
@@ -82,7 +89,7 @@ double scalarBarLeft(const ScalarColoring& coloring, int font_size, int viewport
   std::size_t label_chars = 0;
   for (const double value : {coloring.min, barMax(coloring)}) {
     char text[64];
-    std::snprintf(text, sizeof text, labelFormat(coloring), value);
+    std::snprintf(text, sizeof text, labelFormat(coloring).c_str(), value);
     label_chars = std::max(label_chars, std::strlen(text));
   }
   const double bar_width = 0.1 * 0.25;  // the bar's width (0.1) times its bar ratio
@@ -109,7 +116,7 @@ vtkSmartPointer<vtkProp> buildScalarBar(const ScalarColoring& coloring, Backgrou
   bar->SetTitle(coloring.title.c_str());
   bar->SetOrientationToVertical();
   bar->SetNumberOfLabels(coloring.categories > 1 ? std::min(coloring.categories, 6) : 5);
-  bar->SetLabelFormat(labelFormat(coloring));
+  bar->SetLabelFormat(labelFormat(coloring).c_str());
   bar->SetMaximumNumberOfColors(entries);
   bar->UnconstrainedFontSizeOn();
   bar->SetBarRatio(0.25);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <ostream>
 #include <sstream>
 
@@ -74,8 +75,10 @@ std::vector<VoxelKey> selectCells(const VoxelGrid& grid, const ProbabilityRange&
                                   std::optional<double> max_z) {
   std::vector<VoxelKey> keys;
   const double tau = grid.options().tau;
+  const std::int32_t top = max_z ? highestCellAtOrBelow(*max_z, grid.resolution())
+                                 : std::numeric_limits<std::int32_t>::max();
   grid.forEachCell([&](const VoxelKey& key, float log_odds) {
-    if (max_z && grid.centerOf(key).z() > *max_z)
+    if (key.z > top)
       return;
     if (range.contains(probabilityOf(log_odds, tau)))
       keys.push_back(key);

@@ -98,8 +98,12 @@ std::string exportCloudFile(const Cloud& cloud, const std::string& path, const s
     }
   }
   const Cloud& written = max_z ? below : cloud;
-  if (written.hitCount() == 0)
-    throw InvalidArgument("the input has no points; nothing to write to '" + path + "'");
+  if (written.hitCount() == 0) {
+    throw InvalidArgument(max_z && cloud.hitCount() > 0
+                              ? "no point lies at or below the height cut; nothing to write to '" +
+                                    path + "'"
+                              : "the input has no points; nothing to write to '" + path + "'");
+  }
   progress.update(1.0, "writing cloud");
   writePointCloud(path, written);
   return "wrote " + path + " (" + std::to_string(written.hitCount()) + " points of " + origin +
@@ -128,7 +132,10 @@ std::vector<VoxelKey> selectExportCells(const VoxelGrid& grid, const Probability
   progress.update(0.0, "selecting cells");
   std::vector<VoxelKey> cells = selectCells(grid, range, max_z);
   if (cells.empty()) {
-    throw InvalidArgument("no observed cell with " + describeRange(range) +
+    std::ostringstream cut;
+    if (max_z)
+      cut << " at or below the height cut " << *max_z << " m";
+    throw InvalidArgument("no observed cell with " + describeRange(range) + cut.str() +
                           " (the map's p lie in " + observedRangeText(grid) +
                           "); nothing to write to '" + path + "'");
   }

@@ -295,10 +295,8 @@ void zLimits(const VoxelSelection& selection, double resolution, std::int32_t& l
   lo = std::numeric_limits<std::int32_t>::min();
   hi = std::numeric_limits<std::int32_t>::max();
   // Centre (k + 0.5) h <= max_z  <=>  k <= max_z / h - 0.5.
-  if (selection.max_z) {
-    hi = static_cast<std::int32_t>(
-        std::clamp(std::floor(*selection.max_z / resolution - 0.5), -kMaxCellIndex, kMaxCellIndex));
-  }
+  if (selection.max_z)
+    hi = highestCellAtOrBelow(*selection.max_z, resolution);
   if (selection.min_z) {
     lo = static_cast<std::int32_t>(
         std::clamp(std::ceil(*selection.min_z / resolution - 0.5), -kMaxCellIndex, kMaxCellIndex));

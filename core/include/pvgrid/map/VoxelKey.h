@@ -87,6 +87,16 @@ inline double cellCenterOf(std::int32_t index, double resolution) {
   return (static_cast<double>(index) + 0.5) * resolution;
 }
 
+/// The highest cell index along z whose centre lies at or below `max_z`: (k + 0.5) h <= max_z,
+/// k <= max_z / h - 0.5 (clamped to the grid). The one rule every height cut uses (the views'
+/// hidden ceiling, their cell counts, the exports), so that they agree at every height.
+inline std::int32_t highestCellAtOrBelow(double max_z, double resolution) {
+  const double k = std::floor(max_z / resolution - 0.5);
+  return static_cast<std::int32_t>(k < -kMaxCellIndex  ? -kMaxCellIndex
+                                   : k > kMaxCellIndex ? kMaxCellIndex
+                                                       : k);
+}
+
 /// The block holding a cell.
 inline BlockKey blockKeyOf(const VoxelKey& cell) {
   return {cell.x >> kBlockShift, cell.y >> kBlockShift, cell.z >> kBlockShift};
