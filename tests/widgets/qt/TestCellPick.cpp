@@ -257,6 +257,10 @@ class TestCellPick : public QObject {
       const auto& stops = *overlay.trajectories[0].stops;
       QCOMPARE(static_cast<int>(stops.size()), step + 1);
       QCOMPARE(overlay.trajectories[0].sigma_scale, 2.0);
+      // Markers sized from the map and at least 2.5 cells: they stand out of the floor.
+      QCOMPARE(overlay.trajectories[0].marker_radius, trajectoryMarkerRadius(&map()));
+      QVERIFY(overlay.trajectories[0].marker_radius >= 2.5 * map().resolution());
+      QVERIFY(overlay.trajectories[0].marker_radius >= 0.012 * 6.0);  // the room: 10 x 6 m
       for (int k = 0; k <= step; ++k) {
         const StepRecord& record = session_->result(k)->record;
         QVERIFY(stops[k].posterior.has_value());

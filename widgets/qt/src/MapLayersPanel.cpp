@@ -11,8 +11,12 @@
 #include <QVBoxLayout>
 #include <QtConcurrent>
 
+#include <algorithm>
+
 #include "MapLayerJob.h"
 #include "ValueBoxes.h"
+#include "pvgrid/analysis/DenseVolume.h"
+#include "pvgrid/map/VoxelGrid.h"
 #include "pvgrid/widgets/SceneView.h"
 #include "pvgrid/widgets/SideBySideView.h"
 #include "pvgrid/widgets/WorkbenchSession.h"
@@ -254,6 +258,16 @@ SceneSpec MapLayersPanel::arrowsScene() const {
   return sceneOf(arrows);
 }
 
+double trajectoryMarkerRadius(const VoxelGrid* map) {
+  if (!map)
+    return 0.0;  // the layer's own choice, from the trajectory's extent
+  const Aabb box = metricBoundsOf(map->bounds(), map->resolution());
+  const double extent = box.isEmpty() ? 0.0 : (box.max - box.min).maxCoeff();
+  // Sized from the map, not from the stops' few metres, and at least 2.5 cells: the poses lie
+  // at the robot's base, inside the floor cells, and a smaller sphere stays hidden in them.
+  return std::max({0.02, 0.012 * extent, 2.5 * map->resolution()});
+}
+
 void MapLayersPanel::refreshTrajectory() {
   SceneSpec spec;
   trajectory_status_.clear();
@@ -270,6 +284,7 @@ void MapLayersPanel::refreshTrajectory() {
         TrajectoryLayer layer;
         layer.stops = stops;
         layer.sigma_scale = options_.sigma_scale;
+        layer.marker_radius = trajectoryMarkerRadius(session_.currentMap().get());
         spec.trajectories.push_back(layer);
       }
     }

@@ -24,11 +24,20 @@ class QDoubleSpinBox;
 class QLabel;
 class QSpinBox;
 
+namespace pvgrid {
+class VoxelGrid;
+}
+
 namespace pvgrid::widgets {
 
 class SideBySideView;
 class WorkbenchSession;
 struct MapLayerResult;
+
+/// The trajectory markers' radius over `map` (metres): 1.2 % of its extent, at least 2.5 cells
+/// (the poses lie inside the floor cells, one or two thick) and 2 cm; 0 without a map (the
+/// layer's own choice).
+double trajectoryMarkerRadius(const VoxelGrid* map);
 
 /// The options of the map layers, defaults written once.
 struct MapLayerOptions {
