@@ -61,6 +61,13 @@ ViewOptions parseViewOptions(const ParsedArgs& args) {
   return options;
 }
 
+/// The file name of step k's image in a --steps folder: step_000.png, step_001.png, ...
+std::string stepImageName(int k) {
+  char name[32];
+  std::snprintf(name, sizeof name, "step_%03d.png", k);
+  return name;
+}
+
 std::string stopsText(std::size_t n) {
   return std::to_string(n) + (n == 1 ? " stop" : " stops");
 }
@@ -217,29 +224,20 @@ int runRender(const ParsedArgs& args) {
       const std::vector<SceneSpec> scenes = viewports(
           views, data, options,
           side_by_side ? std::optional<std::size_t>(static_cast<std::size_t>(k)) : std::nullopt);
-      char name[32];
-      std::snprintf(name, sizeof name, "step_%03d.png", k);
-      const std::string path = (std::filesystem::path(*out) / name).string();
+      const std::string path = (std::filesystem::path(*out) / stepImageName(k)).string();
       renderSideBySideToPng(scenes, render, path);
       progress.finish();
       std::cout << "wrote " << path << " (" << render.width << "x" << render.height << ", "
                 << scenes.size() << (scenes.size() == 1 ? " view" : " views") << ")\n";
     }
     // Images of later steps from an earlier run stay (they are not pvgrid's to delete): say so.
-    std::size_t stale = 0;
-    for (int k = last + 1;; ++k) {
-      char name[32];
-      std::snprintf(name, sizeof name, "step_%03d.png", k);
-      if (!std::filesystem::exists(std::filesystem::path(*out) / name))
-        break;
+    int stale = 0;
+    while (std::filesystem::exists(std::filesystem::path(*out) / stepImageName(last + 1 + stale)))
       ++stale;
-    }
     if (stale > 0) {
-      char first[32];
-      std::snprintf(first, sizeof first, "step_%03d.png", last + 1);
       std::cout << "note: " << *out << " also holds " << stale
-                << (stale == 1 ? " image" : " images") << " of later steps (from " << first
-                << ") from an earlier run\n";
+                << (stale == 1 ? " image" : " images") << " of later steps (from "
+                << stepImageName(last + 1) << ") from an earlier run\n";
     }
     return 0;
   }

@@ -1,24 +1,20 @@
 #include "pvgrid/io/NumberText.h"
 
-#include <charconv>
 #include <cmath>
-#include <system_error>
+#include <optional>
 
+#include "TextLines.h"
 #include "pvgrid/Error.h"
 
 namespace pvgrid {
 
 double parseDecimal(const std::string& text, const std::string& what) {
-  // from_chars reads plain decimal only: no hexadecimal, no spaces, no "inf" or "nan".
-  const char* first = text.data();
-  const char* last = first + text.size();
-  if (first != last && *first == '+' && last - first > 1 && first[1] != '-')
-    ++first;
-  double value = 0.0;
-  const auto [end, error] = std::from_chars(first, last, value, std::chars_format::general);
-  if (text.empty() || end != last || error != std::errc() || !std::isfinite(value))
+  // The data files' number reader (plain decimal, no hexadecimal or spaces), less what no
+  // option may be: infinite, NaN, or too small to hold its digits (subnormal).
+  const std::optional<double> value = io::parseNumber(text);
+  if (!value || !std::isfinite(*value) || std::fpclassify(*value) == FP_SUBNORMAL)
     throw InvalidArgument(what + ": expected a number, found '" + text + "'");
-  return value;
+  return *value;
 }
 
 std::vector<std::string> splitCommaList(const std::string& text, const std::string& what) {

@@ -183,8 +183,10 @@ void SideBySideView::showStep(int step, bool refit) {
   if (!same_count) {
     shown_cells_ = 0;
     if (map) {
+      const std::int32_t top = max_z_ ? highestCellAtOrBelow(*max_z_, map->resolution())
+                                      : std::numeric_limits<std::int32_t>::max();
       map->forEachCell([&](const VoxelKey& key, float log_odds) {
-        if (max_z_ && key.z > highestCellAtOrBelow(*max_z_, map->resolution()))
+        if (key.z > top)
           return;
         if (range_.contains(probabilityOf(log_odds, map->options().tau)))
           ++shown_cells_;
