@@ -68,6 +68,16 @@ class TestExportActions : public QObject {
   std::string file(const char* name) const { return (dir_ + "/" + name).toStdString(); }
   const VoxelGrid& map() const { return *session_->currentMap(); }
 
+  /// Shows `spec` in `view`, a window of its own at 300 x 200; false when it never appears.
+  static bool showAt300x200(SceneView& view, const SceneSpec& spec) {
+    view.resize(300, 200);
+    view.show();
+    if (!QTest::qWaitForWindowExposed(&view))
+      return false;
+    view.showScene(spec, true);
+    return true;
+  }
+
   /// Runs one export entry point to completion; fails the test on an error.
   bool runExport(bool started) {
     if (!started)
@@ -228,10 +238,7 @@ class TestExportActions : public QObject {
     SceneSpec spec = views_->cloudScene(1);
     spec.show_axes = false;
     spec.show_scalar_bar = false;
-    view.resize(300, 200);
-    view.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&view));
-    view.showScene(spec, true);
+    QVERIFY(showAt300x200(view, spec));
     const auto dark = [](const QImage& image, int rows) {
       int n = 0;  // the title's dark pixels in the top rows, left half
       for (int y = 0; y < rows; ++y)
@@ -298,10 +305,7 @@ class TestExportActions : public QObject {
     spec.title.clear();
     spec.show_axes = false;
     spec.show_scalar_bar = false;
-    view.resize(300, 200);
-    view.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&view));
-    view.showScene(spec, true);
+    QVERIFY(showAt300x200(view, spec));
     const QImage one = renderViewImage(view, 1.0);
     const QString path = dir_ + "/view-2x.png";
     QCOMPARE(saveViewScreenshot(view, path, 2.0), QString());

@@ -71,6 +71,17 @@ Eigen::Vector3d pointOf(vtkPolyData* poly, vtkIdType id) {
   return {p[0], p[1], p[2]};
 }
 
+/// `scene` rendered headless from above, without axes or scalar bar.
+RgbImage renderFromAbove(SceneSpec scene, int width, int height) {
+  scene.camera = CameraPreset::Top;
+  scene.show_axes = false;
+  scene.show_scalar_bar = false;
+  RenderOptions options;
+  options.width = width;
+  options.height = height;
+  return renderImage({scene}, options);
+}
+
 }  // namespace
 
 class TestVoxelScene : public QObject {
@@ -338,13 +349,7 @@ class TestVoxelScene : public QObject {
     layer.stops = stops;
     layer.marker_radius = 0.5;
     scene.trajectories.push_back(layer);
-    scene.camera = CameraPreset::Top;
-    scene.show_axes = false;
-    scene.show_scalar_bar = false;
-    RenderOptions options;
-    options.width = 120;
-    options.height = 120;
-    const RgbImage image = renderImage({scene}, options);
+    const RgbImage image = renderFromAbove(scene, 120, 120);
     const Rgb green = layer.posterior_color;
     int posterior = 0;
     int other = 0;
@@ -443,7 +448,7 @@ class TestVoxelScene : public QObject {
     layer.grid = gridWith(cube({0, 0, 0}, 6), 0.9);
     scene.voxels.push_back(layer);
     scene.camera = CameraPreset::Top;
-    scene.show_axes = false;
+    scene.show_axes = false;  // the scene of the picture and of the camera check below
     RenderOptions options;
     options.width = 200;
     options.height = 150;
@@ -506,13 +511,7 @@ class TestVoxelScene : public QObject {
     layer.grid = gridWith(cube({0, 0, 0}, 6), 0.971);  // the clamp: the map's top colour
     layer.color_map = ColorMapName::Viridis;
     scene.voxels.push_back(layer);
-    scene.camera = CameraPreset::Top;
-    scene.show_axes = false;
-    scene.show_scalar_bar = false;
-    RenderOptions options;
-    options.width = 160;
-    options.height = 120;
-    const RgbImage image = renderImage({scene}, options);
+    const RgbImage image = renderFromAbove(scene, 160, 120);
     const std::uint8_t* centre = image.at(80, 60);
     // Lit faces keep the hue of viridis' bright end (yellow-green): red and green high, blue low.
     QVERIFY2(centre[0] > 120 && centre[1] > 120 && centre[2] < 110,
