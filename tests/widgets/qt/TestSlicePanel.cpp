@@ -407,12 +407,14 @@ class TestSlicePanel : public QObject {
     session.setRegistrationOptions(options);
     SideBySideView views(session);
     SliceView2D view_2d;
-    SlicePanel panel(session, views, view_2d);
     session.setDataset(test::sampleDatasetPrefix(2), "box-room");
     session.runner().waitForFinished();
     QCoreApplication::processEvents();
+    session.setCurrentStep(1);
+    // The panel starts on a registered session at step 1: its first plane is that step's (a
+    // panel that followed the registration could place it at either step's first map).
+    SlicePanel panel(session, views, view_2d);
     QVERIFY(panel.waitForSlice());
-    // The plane was placed with the first map (stop 0) and stays when the steps change.
     const auto sensorHeight = [&](int k) {
       const Cloud& cloud = *session.stopCloudWorld(k);
       double sum = 0.0;
@@ -420,13 +422,10 @@ class TestSlicePanel : public QObject {
         sum += origin.z();
       return sum / static_cast<double>(cloud.origins.size());
     };
-    const double z = sensorHeight(0);
+    const double z = sensorHeight(1);
     // The sample's sensor: mounted at 0.4 m, its optical centre 4 cm out from the tilt axis.
     QVERIFY(z > 0.39 && z < 0.45);
     QCOMPARE(panel.planeNormal(), Eigen::Vector3d::UnitZ().eval());
-    QVERIFY(std::abs(panel.planePoint().z() - z) < 1e-9);
-    session.setCurrentStep(1);
-    QVERIFY(panel.waitForSlice());
     QVERIFY(std::abs(panel.planePoint().z() - z) < 1e-9);
     const Eigen::Vector3d centre = centreOf(*panel.currentMap());
     QVERIFY(std::abs(centre.z() - z) > 0.1);  // 0.436 against 0.550 m: not the centre
@@ -434,11 +433,16 @@ class TestSlicePanel : public QObject {
     QVERIFY(sameSlice(
         *panel.currentSlice(),
         sliceGrid(*panel.currentMap(), SlicePlane{panel.planePoint(), panel.planeNormal()})));
-    // The Z preset returns there; X keeps the centre along x.
+    // The plane stays when the step changes.
+    const Eigen::Vector3d first = panel.planePoint();
+    session.setCurrentStep(0);
+    QVERIFY(panel.waitForSlice());
+    QCOMPARE(panel.planePoint(), first);
+    // The Z preset returns to the sensor; X keeps the centre along x.
     panel.setAxisPreset(SliceAxis::X);
-    QCOMPARE(panel.planePoint().x(), centre.x());
+    QCOMPARE(panel.planePoint().x(), centreOf(*panel.currentMap()).x());
     panel.setAxisPreset(SliceAxis::Z);
-    QVERIFY(std::abs(panel.planePoint().z() - sensorHeight(1)) < 1e-9);
+    QVERIFY(std::abs(panel.planePoint().z() - sensorHeight(0)) < 1e-9);
     QVERIFY(panel.waitForSlice());
   }
 
