@@ -1,9 +1,9 @@
 // pvgrid_render_bench [--cells N] [--frames F] [--size WxH] [--scene terrain|walls]
-//                     [--p patches|random] [--map FILE]: the fast voxel view (exposed faces
-// merged per block, one vtkPolyData) against vtkGlyph3DMapper cubes, one per occupied cell, in
-// the same run on the same map (a synthetic one, a noisy terrain or a maze of walls at 5 cm, or
-// the map FILE: .pvg, .bt or .ot), rendered headless through OSMesa. Prints one JSON line. A
-// benchmark, never a test.
+//                     [--p patches|random] [--map FILE] [--multisamples N]: the fast voxel view
+// (buildVoxelActors: exposed faces merged per block, one mesh per face direction) against
+// vtkGlyph3DMapper cubes, one per occupied cell, in the same run on the same map (a synthetic one,
+// a noisy terrain or a maze of walls at 5 cm, or the map FILE: .pvg, .bt or .ot), rendered headless
+// through OSMesa. Prints one JSON line. A benchmark, never a test.
 
 #include <algorithm>
 #include <chrono>
@@ -81,6 +81,9 @@ int main(int argc, char** argv) {
   int height = 720;
   bool random_p = false;
   bool walls = false;
+  // No multisampling, as `pvgrid render` (Compose.cpp) and the workbench on software OpenGL
+  // (ViewGraphics.cpp) draw; VTK's own default for a new window is 8.
+  int multisamples = 0;
   std::string map_path;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--cells"))
@@ -95,6 +98,8 @@ int main(int argc, char** argv) {
       random_p = !std::strcmp(argv[i + 1], "random");
     else if (!std::strcmp(argv[i], "--size"))
       std::sscanf(argv[i + 1], "%dx%d", &width, &height);
+    else if (!std::strcmp(argv[i], "--multisamples"))
+      multisamples = std::atoi(argv[i + 1]);
   }
 
   const VoxelGrid grid =
@@ -107,9 +112,10 @@ int main(int argc, char** argv) {
   VoxelMeshStats stats;
   for (int i = 0; i < 3; ++i) {
     const Clock::time_point start = Clock::now();
-    VoxelSelection selection;
+    VoxelSelection selection;  // as buildVoxelActors selects an opaque layer's cells
     selection.merge = true;
-    vtkSmartPointer<vtkPolyData> mesh = buildVoxelFaceMesh(grid, selection, &stats);
+    selection.merge_through_solid = true;
+    const VoxelFaceMeshes meshes = buildVoxelFaceMeshes(grid, selection, &stats);
     builds.push_back(msSince(start));
   }
 
@@ -122,6 +128,7 @@ int main(int argc, char** argv) {
   const Aabb bounds = fast.bounds;
 
   vtkSmartPointer<vtkRenderWindow> window = createOffscreenRenderWindow(width, height);
+  window->SetMultiSamples(multisamples);
   vtkNew<vtkRenderer> renderer;
   window->AddRenderer(renderer);
   renderer->SetBackground(1, 1, 1);
@@ -166,12 +173,13 @@ int main(int argc, char** argv) {
       "{\"scene\": \"%s\", \"cells\": %zu, \"p\": \"%s\", \"faces\": %zu, \"quads\": %zu, "
       "\"points\": %zu, "
       "\"blocks\": %zu, \"width\": %d, "
-      "\"height\": %d, \"renderer\": \"%s\", \"fast_build_ms\": %.1f, \"fast_actor_ms\": %.1f, "
+      "\"height\": %d, \"multisamples\": %d, \"renderer\": \"%s\", \"fast_build_ms\": %.1f, "
+      "\"fast_actor_ms\": %.1f, "
       "\"fast_first_frame_ms\": %.1f, \"fast_frame_ms\": %.1f, \"glyph_first_frame_ms\": %.1f, "
       "\"glyph_frame_ms\": %.1f, \"speedup\": %.1f}\n",
       map_path.empty() ? (walls ? "walls" : "terrain") : map_path.c_str(), stats.cells,
       random_p ? "random" : "patches", stats.faces, stats.quads, stats.points, stats.blocks, width,
-      height, offscreenRendererName().c_str(), median(builds), actor_ms, fast_first, fast_frame,
-      glyph_first, glyph_frame, fast_frame > 0 ? glyph_frame / fast_frame : 0.0);
+      height, multisamples, offscreenRendererName().c_str(), median(builds), actor_ms, fast_first,
+      fast_frame, glyph_first, glyph_frame, fast_frame > 0 ? glyph_frame / fast_frame : 0.0);
   return 0;
 }

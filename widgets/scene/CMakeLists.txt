@@ -12,6 +12,7 @@ add_library(pvgrid_scene STATIC
   src/ColorMapTables.cpp
   src/Compose.cpp
   src/Decorations.cpp
+  src/FaceDirectionActor.cpp
   src/Image.cpp
   src/IsoSurface.cpp
   src/IsoSurfaceActor.cpp

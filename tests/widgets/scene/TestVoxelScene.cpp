@@ -1,11 +1,13 @@
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <memory>
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
+#include <vtkCell.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
@@ -29,7 +31,9 @@
 #include "pvgrid/offscreen/OffscreenRender.h"
 #include "pvgrid/scene/Export.h"
 #include "pvgrid/scene/vtk/Decorations.h"
+#include "pvgrid/scene/vtk/FaceCulling.h"
 #include "pvgrid/scene/vtk/IsoSurface.h"
+#include "pvgrid/scene/vtk/LevelOfDetail.h"
 #include "pvgrid/scene/vtk/MapActors.h"
 #include "pvgrid/scene/vtk/SceneBuilder.h"
 #include "pvgrid/scene/vtk/TrajectoryActor.h"
@@ -180,27 +184,44 @@ class TestVoxelScene : public QObject {
     QCOMPARE(built.coloring->title, std::string("p"));
     QCOMPARE(built.coloring->min, 0.5);
     QCOMPARE(built.coloring->max, 1.0);
-    auto* actor = vtkActor::SafeDownCast(built.props.front());
-    QVERIFY(actor);
-    auto* mesh = vtkPolyData::SafeDownCast(actor->GetMapper()->GetInput());
-    auto* colors = vtkUnsignedCharArray::SafeDownCast(mesh->GetCellData()->GetArray("colors"));
-    vtkDataArray* p = mesh->GetCellData()->GetArray("p");
-    vtkDataArray* axis = mesh->GetCellData()->GetArray("normal_axis");
-    QVERIFY(colors && p && axis);
-    QCOMPARE(colors->GetNumberOfTuples(), vtkIdType(12));
+    // One actor per face direction (the two cells are apart: all six directions have faces).
+    QCOMPARE(built.props.size(), std::size_t(6));
+    int faces = 0;
     int top_faces = 0;
-    for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c) {
-      if (axis->GetTuple1(c) != 5)
-        continue;  // +z faces carry the map colour unshaded
-      ++top_faces;
-      const Rgb expected = sampleColorMap(ColorMapName::Magma, (p->GetTuple1(c) - 0.5) / 0.5);
-      unsigned char rgb[3];
-      colors->GetTypedTuple(c, rgb);
-      // A 256-entry table: within one entry (and rounding) of the continuous map.
-      QVERIFY(std::abs(rgb[0] - expected.r * 255) <= 4);
-      QVERIFY(std::abs(rgb[1] - expected.g * 255) <= 4);
-      QVERIFY(std::abs(rgb[2] - expected.b * 255) <= 4);
+    for (const auto& prop : built.props) {
+      auto* actor = vtkActor::SafeDownCast(prop);
+      QVERIFY(actor);
+      auto* mesh = vtkPolyData::SafeDownCast(actor->GetMapper()->GetInput());
+      auto* colors = vtkUnsignedCharArray::SafeDownCast(mesh->GetCellData()->GetArray("colors"));
+      auto* vertex_colors =
+          vtkUnsignedCharArray::SafeDownCast(mesh->GetPointData()->GetArray("colors"));
+      vtkDataArray* p = mesh->GetCellData()->GetArray("p");
+      vtkDataArray* axis = mesh->GetCellData()->GetArray("normal_axis");
+      QVERIFY(colors && vertex_colors && p && axis);
+      QCOMPARE(colors->GetNumberOfTuples(), mesh->GetNumberOfCells());
+      for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c) {
+        ++faces;
+        unsigned char rgb[3];
+        colors->GetTypedTuple(c, rgb);
+        // Every vertex of a quad carries the quad's colour (what the view draws).
+        vtkCell* quad = mesh->GetCell(c);
+        for (vtkIdType k = 0; k < quad->GetNumberOfPoints(); ++k) {
+          unsigned char at_vertex[3];
+          vertex_colors->GetTypedTuple(quad->GetPointId(k), at_vertex);
+          QVERIFY(std::equal(rgb, rgb + 3, at_vertex));
+        }
+        QCOMPARE(axis->GetTuple1(c), axis->GetTuple1(0));  // one direction per actor
+        if (axis->GetTuple1(c) != 5)
+          continue;  // +z faces carry the map colour unshaded
+        ++top_faces;
+        const Rgb expected = sampleColorMap(ColorMapName::Magma, (p->GetTuple1(c) - 0.5) / 0.5);
+        // A 256-entry table: within one entry (and rounding) of the continuous map.
+        QVERIFY(std::abs(rgb[0] - expected.r * 255) <= 4);
+        QVERIFY(std::abs(rgb[1] - expected.g * 255) <= 4);
+        QVERIFY(std::abs(rgb[2] - expected.b * 255) <= 4);
+      }
     }
+    QCOMPARE(faces, 12);
     QCOMPARE(top_faces, 2);
   }
 
@@ -242,6 +263,91 @@ class TestVoxelScene : public QObject {
     QVERIFY(std::abs(area(buildVoxelFaceMesh(*cubeGrid, merged)) -
                      area(buildVoxelFaceMesh(*cubeGrid))) < 1e-6);
     QVERIFY(std::abs(area(buildVoxelFaceMesh(*cubeGrid)) - 54 * 0.01) < 1e-6);
+  }
+
+  void opaqueMergingSpansFacesHiddenInsideTheSolid() {
+    // A 6 x 6 slab with one cell on top: the slab's top has a hole under the cell. An opaque
+    // view may draw one rectangle through it (the part under the cell is inside the solid).
+    std::vector<VoxelKey> keys = cube({0, 0, 0}, 6);
+    keys.erase(std::remove_if(keys.begin(), keys.end(), [](const VoxelKey& k) { return k.z > 0; }),
+               keys.end());
+    keys.push_back({2, 2, 1});
+    const auto grid = gridWith(keys);
+    VoxelSelection merged;
+    merged.merge = true;
+    VoxelMeshStats plain;
+    buildVoxelFaceMesh(*grid, merged, &plain);
+    merged.merge_through_solid = true;
+    VoxelMeshStats through;
+    const VoxelFaceMeshes meshes = buildVoxelFaceMeshes(*grid, merged, &through);
+    QCOMPARE(through.faces, plain.faces);
+    // Bottom 1, slab sides 4, the cell's top and sides 5, the slab's top 1.
+    QCOMPARE(through.quads, std::size_t(11));
+    QVERIFY2(plain.quads > 11, qPrintable(QString::number(plain.quads)));
+    QCOMPARE(meshes[5]->GetNumberOfCells(), vtkIdType(2));  // +z: slab top and cell top
+    // Four vertices of its own per quad, each direction in its own mesh.
+    for (int d = 0; d < 6; ++d) {
+      vtkPolyData* mesh = meshes[static_cast<std::size_t>(d)];
+      QCOMPARE(mesh->GetNumberOfPoints(), 4 * mesh->GetNumberOfCells());
+      vtkDataArray* axis = mesh->GetCellData()->GetArray("normal_axis");
+      for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+        QCOMPARE(static_cast<int>(axis->GetTuple1(c)), d);
+    }
+    double b[6];
+    meshes[5]->GetBounds(b);
+    QVERIFY(std::abs(b[1] - 0.6) < 1e-6 && std::abs(b[3] - 0.6) < 1e-6);
+  }
+
+  void aDirectionSeenFromBehindIsSkipped() {
+    const double bounds[6] = {0.0, 1.0, 0.0, 2.0, 0.0, 3.0};
+    vtkNew<vtkCamera> camera;
+    camera->SetFocalPoint(0.5, 1.0, 1.5);
+    camera->SetPosition(5.0, 1.0, 10.0);  // beyond +x and +z: -x and -z face away
+    QVERIFY(facesAwayFromCamera(0, bounds, *camera));
+    QVERIFY(!facesAwayFromCamera(1, bounds, *camera));
+    QVERIFY(!facesAwayFromCamera(2, bounds, *camera));  // y inside the bounds: both can be seen
+    QVERIFY(!facesAwayFromCamera(3, bounds, *camera));
+    QVERIFY(facesAwayFromCamera(4, bounds, *camera));
+    QVERIFY(!facesAwayFromCamera(5, bounds, *camera));
+    camera->SetPosition(0.5, 1.0, 3.0);  // level with the top: -z faces behind or edge-on
+    QVERIFY(facesAwayFromCamera(4, bounds, *camera));
+    QVERIFY(!facesAwayFromCamera(5, bounds, *camera));
+    camera->SetPosition(0.5, 1.0, 2.999);  // just below: a -z face on the top plane is seen
+    QVERIFY(!facesAwayFromCamera(4, bounds, *camera));
+    camera->SetPosition(0.5, 1.0, -1.0);  // below: +z faces away
+    QVERIFY(facesAwayFromCamera(5, bounds, *camera));
+    QVERIFY(!facesAwayFromCamera(4, bounds, *camera));
+    camera->ParallelProjectionOn();  // looking up along +z from below
+    QVERIFY(facesAwayFromCamera(5, bounds, *camera));
+    QVERIFY(!facesAwayFromCamera(4, bounds, *camera));
+    QVERIFY(facesAwayFromCamera(0, bounds, *camera));  // side faces edge-on: nothing to draw
+    QVERIFY(facesAwayFromCamera(1, bounds, *camera));
+    camera->Elevation(10.0);  // tilted: one side of the pair comes into view
+    QVERIFY(facesAwayFromCamera(2, bounds, *camera) != facesAwayFromCamera(3, bounds, *camera));
+  }
+
+  void coarseDetailSwitchesEveryDirection() {
+    VoxelLayer layer;
+    layer.grid = gridWith(cube({0, 0, 0}, 8));
+    layer.level_of_detail = true;
+    layer.lod_min_quads = 0;
+    const LayerProps built = buildVoxelActors(layer);
+    vtkNew<vtkRenderer> renderer;
+    std::vector<vtkDataObject*> full;
+    for (const auto& prop : built.props) {
+      renderer->AddViewProp(prop);
+      full.push_back(vtkActor::SafeDownCast(prop)->GetMapper()->GetInput());
+    }
+    QCOMPARE(selectCoarseDetail(*renderer, true), 6);
+    for (std::size_t i = 0; i < built.props.size(); ++i) {
+      vtkDataObject* shown = vtkActor::SafeDownCast(built.props[i])->GetMapper()->GetInput();
+      QVERIFY(shown != full[i]);
+      // The coarse cube (4x cells): still one quad per side.
+      QCOMPARE(vtkPolyData::SafeDownCast(shown)->GetNumberOfCells(), vtkIdType(1));
+    }
+    QCOMPARE(selectCoarseDetail(*renderer, false), 6);
+    for (std::size_t i = 0; i < built.props.size(); ++i)
+      QVERIFY(vtkActor::SafeDownCast(built.props[i])->GetMapper()->GetInput() == full[i]);
   }
 
   void thresholdSelectsCellsByProbability() {

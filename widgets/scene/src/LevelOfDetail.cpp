@@ -1,8 +1,9 @@
 #include "pvgrid/scene/vtk/LevelOfDetail.h"
 
-#include <vtkLODProp3D.h>
 #include <vtkPropCollection.h>
 #include <vtkRenderer.h>
+
+#include "FaceDirectionActor.h"
 
 namespace pvgrid {
 
@@ -11,20 +12,11 @@ int selectCoarseDetail(vtkRenderer& renderer, bool coarse) {
   vtkPropCollection* props = renderer.GetViewProps();
   props->InitTraversal();
   while (vtkProp* prop = props->GetNextProp()) {
-    auto* lod = vtkLODProp3D::SafeDownCast(prop);
-    if (!lod)
+    auto* faces = FaceDirectionActor::SafeDownCast(prop);
+    if (!faces || !faces->hasCoarseMapper())
       continue;
-    // buildVoxelActors gives the full mesh level 0 and the coarse one level 1; vtkLODProp3D
-    // numbers its LODs consecutively up to CurrentIndex.
-    const double wanted = coarse ? 1.0 : 0.0;
-    for (int id = lod->GetCurrentIndex() - lod->GetNumberOfLODs(); id < lod->GetCurrentIndex();
-         ++id) {
-      if (lod->GetLODLevel(id) == wanted) {
-        lod->SetSelectedLODID(id);
-        ++switched;
-        break;
-      }
-    }
+    faces->showCoarse(coarse);
+    ++switched;
   }
   return switched;
 }

@@ -2,16 +2,20 @@
 #include <cmath>
 
 #include <vtkActor.h>
+#include <vtkCellArray.h>
+#include <vtkCellArrayIterator.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
-#include <vtkLODProp3D.h>
 #include <vtkLookupTable.h>
 #include <vtkNew.h>
+#include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
+#include <vtkShaderProperty.h>
 #include <vtkUnsignedCharArray.h>
 
+#include "FaceDirectionActor.h"
 #include "pvgrid/Error.h"
 #include "pvgrid/map/Coarsen.h"
 #include "pvgrid/scene/vtk/MapActors.h"
@@ -29,7 +33,8 @@ unsigned char toByte(double channel) {
 }
 
 /// Adds the cell array "colors" (RGB bytes): the table's colour of each face's "p" (or `flat`),
-/// times the shade of its direction.
+/// times the shade of its direction; and the point array "colors", each vertex the colour of
+/// the quad it belongs to (the meshes of buildVoxelFaceMeshes share no vertex).
 void addFaceColors(vtkPolyData* mesh, vtkLookupTable* table, const Rgb& flat) {
   vtkDataArray* p = mesh->GetCellData()->GetArray("p");
   vtkDataArray* axis = mesh->GetCellData()->GetArray("normal_axis");
@@ -48,23 +53,69 @@ void addFaceColors(vtkPolyData* mesh, vtkLookupTable* table, const Rgb& flat) {
       out[3 * i + c] = toByte(rgb[c] * shade);
   }
   mesh->GetCellData()->AddArray(colors);
+
+  vtkNew<vtkUnsignedCharArray> vertex_colors;
+  vertex_colors->SetName("colors");
+  vertex_colors->SetNumberOfComponents(3);
+  vertex_colors->SetNumberOfTuples(mesh->GetNumberOfPoints());
+  unsigned char* vertex_out = vertex_colors->GetPointer(0);
+  const auto quads = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+  vtkIdType quad = 0;
+  for (quads->GoToFirstCell(); !quads->IsDoneWithTraversal(); quads->GoToNextCell(), ++quad) {
+    vtkIdType size = 0;
+    const vtkIdType* ids = nullptr;
+    quads->GetCurrentCell(size, ids);
+    for (vtkIdType k = 0; k < size; ++k)
+      std::copy_n(out + 3 * quad, 3, vertex_out + 3 * ids[k]);
+  }
+  mesh->GetPointData()->AddArray(vertex_colors);
 }
 
-/// An actor drawing a face mesh by its "colors" array, unlit, back faces culled (the mesh is
-/// closed with outward faces, so culling never hides a visible face).
-vtkSmartPointer<vtkActor> faceActor(vtkPolyData* mesh, double opacity) {
-  vtkNew<vtkPolyDataMapper> mapper;
+/// A mapper drawing a face mesh by its point array "colors": per-vertex colours, because software
+/// OpenGL draws them about 15 % faster than VTK's per-primitive lookup of cell colours.
+vtkSmartPointer<vtkPolyDataMapper> faceMapper(vtkPolyData* mesh) {
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
   mapper->SetInputData(mesh);
-  mapper->SetScalarModeToUseCellFieldData();
+  mapper->SetScalarModeToUsePointFieldData();
   mapper->SelectColorArray("colors");
   mapper->SetColorModeToDirectScalars();
   mapper->ScalarVisibilityOn();
-  auto actor = vtkSmartPointer<vtkActor>::New();
-  actor->SetMapper(mapper);
+  return mapper;
+}
+
+/// The actor of the faces of direction d: unlit, back faces culled (the mesh is closed with
+/// outward faces, so culling never hides a visible face), skipped when the camera sees the
+/// direction from behind. An opaque one drops VTK's `discard` of transparent fragments, which
+/// would keep software OpenGL from testing depth before shading (about 8 % of a frame).
+vtkSmartPointer<FaceDirectionActor> faceActor(vtkPolyData* mesh, int d, double opacity) {
+  auto actor = vtkSmartPointer<FaceDirectionActor>::New();
+  actor->SetMapper(faceMapper(mesh));
+  actor->setDirection(d);
   actor->GetProperty()->LightingOff();
   actor->GetProperty()->BackfaceCullingOn();
   actor->GetProperty()->SetOpacity(opacity);
+  if (opacity >= 1.0) {
+    // The template's only `discard` (alpha <= 0), replaced before VTK fills in the template.
+    actor->GetShaderProperty()->AddFragmentShaderReplacement("discard;", true, "", false);
+  }
   return actor;
+}
+
+/// Colours each non-empty mesh of `meshes` and adds its actor to `out`.
+std::vector<vtkSmartPointer<FaceDirectionActor>> faceActors(const VoxelFaceMeshes& meshes,
+                                                            vtkLookupTable* table, const Rgb& flat,
+                                                            double opacity, LayerProps& out) {
+  std::vector<vtkSmartPointer<FaceDirectionActor>> actors;
+  for (int d = 0; d < 6; ++d) {
+    vtkPolyData* mesh = meshes[static_cast<std::size_t>(d)];
+    if (mesh->GetNumberOfCells() == 0)
+      continue;
+    addFaceColors(mesh, table, flat);
+    actors.push_back(faceActor(mesh, d, opacity));
+    out.props.push_back(actors.back());
+    out.bounds.extend(aabbFromBounds(mesh->GetBounds()));
+  }
+  return actors;
 }
 
 /// Cells 4x as large (2 levels), or 2x when that would pass the 1 m limit; 0 when neither fits.
@@ -74,29 +125,20 @@ int coarseLevels(double resolution) {
   return resolution * 2.0 <= 1.0 ? 1 : 0;
 }
 
-/// `full` (the actor of the selected cells) together with a coarse copy of the same selection
-/// in one vtkLODProp3D: level 0 the full mesh (selected), level 1 the coarse one.
-vtkSmartPointer<vtkProp> withCoarseDetail(const VoxelGrid& grid, const VoxelSelection& selection,
-                                          vtkLookupTable* table, const VoxelLayer& layer,
-                                          vtkProp* full) {
+/// Gives each actor the mapper of a coarse copy of the same selection and direction.
+void addCoarseDetail(const VoxelGrid& grid, const VoxelSelection& selection, vtkLookupTable* table,
+                     const VoxelLayer& layer,
+                     const std::vector<vtkSmartPointer<FaceDirectionActor>>& actors) {
   const int levels = coarseLevels(grid.resolution());
   if (levels == 0)
-    return full;
+    return;
   const VoxelGrid coarse_grid = coarsenGrid(grid, levels);
-  vtkSmartPointer<vtkPolyData> coarse_mesh = buildVoxelFaceMesh(coarse_grid, selection);
-  addFaceColors(coarse_mesh, table, layer.flat_color);
-  vtkSmartPointer<vtkActor> coarse = faceActor(coarse_mesh, layer.opacity);
-  auto* full_actor = vtkActor::SafeDownCast(full);
-  auto lod = vtkSmartPointer<vtkLODProp3D>::New();
-  const int full_id = lod->AddLOD(full_actor->GetMapper(), full_actor->GetProperty(), 0.0);
-  const int coarse_id = lod->AddLOD(coarse->GetMapper(), coarse->GetProperty(), 0.0);
-  lod->SetLODLevel(full_id, 0.0);
-  lod->SetLODLevel(coarse_id, 1.0);
-  lod->AutomaticLODSelectionOff();
-  lod->SetSelectedLODID(full_id);
-  lod->AutomaticPickLODSelectionOff();
-  lod->SetSelectedPickLODID(full_id);
-  return lod;
+  const VoxelFaceMeshes coarse = buildVoxelFaceMeshes(coarse_grid, selection);
+  for (const auto& actor : actors) {
+    vtkPolyData* mesh = coarse[static_cast<std::size_t>(actor->direction())];
+    addFaceColors(mesh, table, layer.flat_color);
+    actor->setCoarseMapper(faceMapper(mesh));
+  }
 }
 
 }  // namespace
@@ -109,8 +151,10 @@ LayerProps buildVoxelActors(const VoxelLayer& layer, VoxelMeshStats* stats) {
   selection.range = layer.range;
   selection.max_z = layer.max_z;
   selection.merge = true;
+  // An opaque layer hides its own interior, so rectangles may run through it.
+  selection.merge_through_solid = layer.opacity >= 1.0;
   VoxelMeshStats built;
-  vtkSmartPointer<vtkPolyData> mesh = buildVoxelFaceMesh(grid, selection, &built);
+  const VoxelFaceMeshes meshes = buildVoxelFaceMeshes(grid, selection, &built);
   if (stats)
     *stats = built;
 
@@ -126,25 +170,24 @@ LayerProps buildVoxelActors(const VoxelLayer& layer, VoxelMeshStats* stats) {
     table = buildLookupTable(coloring);
     out.coloring = coloring;
   }
-  addFaceColors(mesh, table, layer.flat_color);
-  out.props.push_back(faceActor(mesh, layer.opacity));
+  const auto actors = faceActors(meshes, table, layer.flat_color, layer.opacity, out);
   if (layer.level_of_detail && built.quads >= layer.lod_min_quads)
-    out.props.back() = withCoarseDetail(grid, selection, table, layer, out.props.back());
-  if (built.faces > 0)
-    out.bounds = aabbFromBounds(mesh->GetBounds());
+    addCoarseDetail(grid, selection, table, layer, actors);
 
+  // The translucent hulls show their inside: no rectangles through it.
+  VoxelSelection hull_selection = selection;
+  hull_selection.merge_through_solid = false;
+  LayerProps hulls;
   if (layer.show_free) {
-    VoxelSelection free_cells = selection;
-    free_cells.range = {0.0, grid.options().occupancy_threshold, false};
-    vtkSmartPointer<vtkPolyData> hull = buildVoxelFaceMesh(grid, free_cells);
-    addFaceColors(hull, nullptr, {0.55, 0.75, 0.95});
-    out.props.push_back(faceActor(hull, layer.context_opacity));
+    hull_selection.range = {0.0, grid.options().occupancy_threshold, false};
+    faceActors(buildVoxelFaceMeshes(grid, hull_selection), nullptr, {0.55, 0.75, 0.95},
+               layer.context_opacity, hulls);
   }
   if (layer.show_unknown) {
-    vtkSmartPointer<vtkPolyData> hull = buildUnknownFaceMesh(grid, selection);
-    addFaceColors(hull, nullptr, {0.6, 0.6, 0.6});
-    out.props.push_back(faceActor(hull, layer.context_opacity));
+    faceActors(buildUnknownFaceMeshes(grid, hull_selection), nullptr, {0.6, 0.6, 0.6},
+               layer.context_opacity, hulls);
   }
+  out.props.insert(out.props.end(), hulls.props.begin(), hulls.props.end());
   return out;
 }
 

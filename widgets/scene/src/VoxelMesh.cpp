@@ -65,10 +65,15 @@ struct SelectedBlocks {
   }
 };
 
-/// The exposed-face masks of one block: faces[direction][z layer].
+/// The exposed-face masks of one block: faces[direction][z layer]; covered[direction][z layer]
+/// marks the face positions whose neighbour cell across the face (in front of it) is selected,
+/// so that a face drawn there lies inside the selection's solid and is never seen.
 struct FaceMasks {
   std::uint64_t faces[6][kBlockEdge];
+  std::uint64_t covered[6][kBlockEdge];
+  /// Exposed faces in all, and per direction.
   int count = 0;
+  int count_of[6] = {};
 };
 
 FaceMasks exposedFaces(const SelectedBlocks& blocks, std::size_t b) {
@@ -90,194 +95,349 @@ FaceMasks exposedFaces(const SelectedBlocks& blocks, std::size_t b) {
     const std::uint64_t yp = (w >> 8) | (nyp.words[z] << 56);
     const std::uint64_t zm = z > 0 ? m.words[z - 1] : nzm.words[kBlockEdge - 1];
     const std::uint64_t zp = z + 1 < kBlockEdge ? m.words[z + 1] : nzp.words[0];
-    f.faces[0][z] = w & ~xm;
-    f.faces[1][z] = w & ~xp;
-    f.faces[2][z] = w & ~ym;
-    f.faces[3][z] = w & ~yp;
-    f.faces[4][z] = w & ~zm;
-    f.faces[5][z] = w & ~zp;
-    for (int d = 0; d < 6; ++d)
-      f.count += __builtin_popcountll(f.faces[d][z]);
+    const std::uint64_t front[6] = {xm, xp, ym, yp, zm, zp};
+    for (int d = 0; d < 6; ++d) {
+      f.faces[d][z] = w & ~front[d];
+      f.covered[d][z] = front[d];
+      const int n = __builtin_popcountll(f.faces[d][z]);
+      f.count_of[d] += n;
+      f.count += n;
+    }
   }
   return f;
+}
+
+/// Transposes an 8 x 8 bit matrix held as bit column + 8 row.
+std::uint64_t transpose8x8(std::uint64_t m) {
+  std::uint64_t t = (m ^ (m >> 7)) & 0x00AA00AA00AA00AAull;
+  m ^= t ^ (t << 7);
+  t = (m ^ (m >> 14)) & 0x0000CCCC0000CCCCull;
+  m ^= t ^ (t << 14);
+  t = (m ^ (m >> 28)) & 0x00000000F0F0F0F0ull;
+  m ^= t ^ (t << 28);
+  return m;
+}
+
+/// Re-indexes a block's z-layer words (bit x + 8 y) as one mask per slice along `normal`, with
+/// bit a + 8 c, a and c the other two axes in x, y, z order.
+void toSliceMasks(const std::uint64_t (&layers)[kBlockEdge], int normal,
+                  std::uint64_t (&slices)[kBlockEdge]) {
+  if (normal == 2) {
+    std::copy(layers, layers + kBlockEdge, slices);
+    return;
+  }
+  std::fill(slices, slices + kBlockEdge, std::uint64_t(0));
+  for (int z = 0; z < kBlockEdge; ++z) {
+    // Along y: slice y is byte y of layer z. Along x: slice x is byte x of the transposed layer.
+    const std::uint64_t rows = normal == 1 ? layers[z] : transpose8x8(layers[z]);
+    for (int s = 0; s < kBlockEdge; ++s)
+      slices[s] |= ((rows >> (8 * s)) & 0xFFu) << (8 * z);
+  }
 }
 
 /// Fills `values[offset]` with the colour scalar of every selected cell of selected block b.
 using BlockValues = std::function<void(std::size_t b, float* values)>;
 
-template <class Index>
-vtkSmartPointer<vtkPolyData> facesToPolyData(const SelectedBlocks& blocks, double resolution,
-                                             bool merge, const BlockValues& values_of,
-                                             VoxelMeshStats* stats) {
-  const std::size_t n_blocks = blocks.keys.size();
-  std::vector<FaceMasks> masks(n_blocks);
-  std::size_t faces = 0;
-  std::size_t cells = 0;
-  for (std::size_t b = 0; b < n_blocks; ++b) {
-    masks[b] = exposedFaces(blocks, b);
-    faces += static_cast<std::size_t>(masks[b].count);
-    cells += static_cast<std::size_t>(blocks.masks[b].count());
-  }
+/// A rectangle of faces of one direction in global cell indices: `plane` along the normal (the
+/// cell index whose face it is), [a, a + w) and [c, c + h) along the other two axes in x, y, z
+/// order.
+struct FaceRect {
+  std::int32_t plane = 0;
+  std::int32_t a = 0;
+  std::int32_t c = 0;
+  std::int32_t w = 1;
+  std::int32_t h = 1;
+  std::uint8_t d = 0;
+  float value = 0.0f;
+};
 
-  vtkNew<vtkFloatArray> coords;
-  coords->SetNumberOfComponents(3);
-  coords->SetNumberOfTuples(static_cast<vtkIdType>(4 * faces));  // upper bound, shrunk below
-  float* xyz = coords->GetPointer(0);
-  using IndexArray =
-      std::conditional_t<std::is_same_v<Index, vtkTypeInt32>, vtkTypeInt32Array, vtkTypeInt64Array>;
-  vtkNew<IndexArray> offsets;
-  offsets->SetNumberOfValues(static_cast<vtkIdType>(faces + 1));
-  vtkNew<IndexArray> connectivity;
-  connectivity->SetNumberOfValues(static_cast<vtkIdType>(4 * faces));
-  Index* off = offsets->GetPointer(0);
-  Index* conn = connectivity->GetPointer(0);
-  vtkNew<vtkFloatArray> p;
-  p->SetName("p");
-  p->SetNumberOfValues(static_cast<vtkIdType>(faces));
-  float* pv = p->GetPointer(0);
-  vtkNew<vtkUnsignedCharArray> axis;
-  axis->SetName("normal_axis");
-  axis->SetNumberOfValues(static_cast<vtkIdType>(faces));
-  unsigned char* av = axis->GetPointer(0);
+/// The tangential axes of a face direction: a then c, in x, y, z order.
+constexpr int axisA(int d) {
+  return d / 2 == 0 ? 1 : 0;
+}
+constexpr int axisC(int d) {
+  return d / 2 == 2 ? 1 : 2;
+}
 
-  // Vertex ids of the current block's 9^3 vertex lattice, valid where stamp == block + 1.
-  std::vector<Index> vertex_id(kBlockVertices);
-  std::vector<std::uint32_t> stamp(kBlockVertices, 0);
-  std::vector<float> cell_values(kBlockCells, 0.0f);
-  std::size_t quad = 0;
-  Index next_point = 0;
-  double block_origin[3] = {0.0, 0.0, 0.0};
-  std::uint32_t mark = 0;
-  // Emits the rectangle of direction d covering, in block-local cell coordinates, `slice` along
-  // the normal axis, [a, a + w) along the first other axis and [c, c + h) along the second.
-  const auto emit = [&](int d, int slice, int a, int w, int c, int h, float value) {
+/// The faces of block b as rectangles, block by block, by direction, by slice: one per face, or
+/// (with `merge`) greedy rectangles of equal value, widest run along a first, spanning covered
+/// positions when `through_solid`. `cell_values` holds the block's values by cell offset.
+template <class Sink>
+void blockRectangles(const SelectedBlocks& blocks, const FaceMasks& masks, std::size_t b,
+                     const float* cell_values, bool merge, bool through_solid, Sink&& sink) {
+  const BlockKey& key = blocks.keys[b];
+  const std::int32_t origin[3] = {key.x * kBlockEdge, key.y * kBlockEdge, key.z * kBlockEdge};
+  for (int d = 0; d < 6; ++d) {
     const int normal = d / 2;
-    const int axis_a = normal == 0 ? 1 : 0;
-    const int axis_b = normal == 2 ? 1 : 2;
-    off[quad] = static_cast<Index>(4 * quad);
-    for (int k = 0; k < 4; ++k) {
-      int vertex[3];
-      vertex[normal] = slice + kCorners[d][k][normal];
-      vertex[axis_a] = a + kCorners[d][k][axis_a] * w;
-      vertex[axis_b] = c + kCorners[d][k][axis_b] * h;
-      const auto v =
-          static_cast<std::size_t>(vertex[0] + kVertexEdge * (vertex[1] + kVertexEdge * vertex[2]));
-      if (stamp[v] != mark) {
-        stamp[v] = mark;
-        vertex_id[v] = next_point;
-        float* out = xyz + 3 * static_cast<std::size_t>(next_point);
-        for (int i = 0; i < 3; ++i)
-          out[i] = static_cast<float>(block_origin[i] + vertex[i] * resolution);
-        ++next_point;
-      }
-      conn[4 * quad + static_cast<std::size_t>(k)] = vertex_id[v];
-    }
-    pv[quad] = value;
-    av[quad] = static_cast<unsigned char>(d);
-    ++quad;
-  };
-  for (std::size_t b = 0; b < n_blocks; ++b) {
-    if (masks[b].count == 0)
-      continue;
-    values_of(b, cell_values.data());
-    mark = static_cast<std::uint32_t>(b) + 1;
-    const BlockKey& key = blocks.keys[b];
-    // World position of the block's lowest corner, in doubles (large indices stay exact).
-    block_origin[0] = static_cast<double>(key.x) * kBlockEdge * resolution;
-    block_origin[1] = static_cast<double>(key.y) * kBlockEdge * resolution;
-    block_origin[2] = static_cast<double>(key.z) * kBlockEdge * resolution;
-    for (int d = 0; d < 6; ++d) {
-      const int normal = d / 2;
-      const int axis_a = normal == 0 ? 1 : 0;
-      const int axis_b = normal == 2 ? 1 : 2;
-      const auto offsetOf = [&](int slice, int a, int c) {
-        int cell[3];
-        cell[normal] = slice;
-        cell[axis_a] = a;
-        cell[axis_b] = c;
-        return cell[0] + 8 * cell[1] + 64 * cell[2];
-      };
-      // The faces of this direction as one 8 x 8 mask per slice along the normal, bit a + 8 c.
-      std::uint64_t todo_of[kBlockEdge] = {};
-      for (int z = 0; z < kBlockEdge; ++z) {
-        for (std::uint64_t bits = masks[b].faces[d][z]; bits != 0; bits &= bits - 1) {
-          const int bit = __builtin_ctzll(bits);
-          const int cell[3] = {bit & 7, bit >> 3, z};
-          todo_of[cell[normal]] |= std::uint64_t(1) << (cell[axis_a] + 8 * cell[axis_b]);
-        }
-      }
-      for (int slice = 0; slice < kBlockEdge; ++slice) {
-        std::uint64_t todo = todo_of[slice];
-        while (todo != 0) {
-          const int first = __builtin_ctzll(todo);
-          const int a = first & 7;
-          const int c = first >> 3;
-          const float value = cell_values[static_cast<std::size_t>(offsetOf(slice, a, c))];
-          if (!merge) {
-            todo &= todo - 1;
-            emit(d, slice, a, 1, c, 1, value);
-            continue;
-          }
-          // Greedy rectangle of equal value: widest run along a, then as many rows as match.
-          const auto same = [&](int aa, int cc) {
-            return ((todo >> (aa + 8 * cc)) & 1u) &&
-                   cell_values[static_cast<std::size_t>(offsetOf(slice, aa, cc))] == value;
+    const int axis_a = axisA(d);
+    const int axis_b = axisC(d);
+    const auto offsetOf = [&](int slice, int a, int c) {
+      int cell[3];
+      cell[normal] = slice;
+      cell[axis_a] = a;
+      cell[axis_b] = c;
+      return static_cast<std::size_t>(cell[0] + 8 * cell[1] + 64 * cell[2]);
+    };
+    // The faces of this direction as one 8 x 8 mask per slice along the normal, bit a + 8 c.
+    std::uint64_t todo_of[kBlockEdge];
+    std::uint64_t cover_of[kBlockEdge] = {};
+    toSliceMasks(masks.faces[d], normal, todo_of);
+    if (through_solid)
+      toSliceMasks(masks.covered[d], normal, cover_of);
+    for (int slice = 0; slice < kBlockEdge; ++slice) {
+      std::uint64_t todo = todo_of[slice];
+      const std::uint64_t cover = cover_of[slice];
+      while (todo != 0) {
+        const int first = __builtin_ctzll(todo);
+        const int a = first & 7;
+        const int c = first >> 3;
+        const float value = cell_values[offsetOf(slice, a, c)];
+        int w = 1;
+        int h = 1;
+        if (!merge) {
+          todo &= todo - 1;
+        } else {
+          // Covered positions (inside the solid) may be spanned, never end the rectangle.
+          const auto usable = [&](int aa, int cc) {
+            const int bit = aa + 8 * cc;
+            return ((cover >> bit) & 1u) ||
+                   (((todo >> bit) & 1u) && cell_values[offsetOf(slice, aa, cc)] == value);
           };
-          int w = 1;
-          while (a + w < kBlockEdge && same(a + w, c))
+          while (a + w < kBlockEdge && usable(a + w, c))
             ++w;
-          int h = 1;
           while (c + h < kBlockEdge) {
             bool row = true;
             for (int i = 0; i < w && row; ++i)
-              row = same(a + i, c + h);
+              row = usable(a + i, c + h);
             if (!row)
               break;
             ++h;
           }
-          const std::uint64_t run = ((std::uint64_t(1) << w) - 1) << a;
-          for (int j = 0; j < h; ++j)
-            todo &= ~(run << (8 * (c + j)));
-          emit(d, slice, a, w, c, h, value);
+          const auto rectangle = [](int a0, int width, int c0, int height) {
+            const std::uint64_t run = ((std::uint64_t(1) << width) - 1) << a0;
+            std::uint64_t bits = 0;
+            for (int j = 0; j < height; ++j)
+              bits |= run << (8 * (c0 + j));
+            return bits;
+          };
+          while (w > 1 && (todo & rectangle(a + w - 1, 1, c, h)) == 0)
+            --w;
+          while (h > 1 && (todo & rectangle(a, w, c + h - 1, 1)) == 0)
+            --h;
+          todo &= ~rectangle(a, w, c, h);
         }
+        FaceRect rect;
+        rect.d = static_cast<std::uint8_t>(d);
+        rect.plane = origin[normal] + slice;
+        rect.a = origin[axis_a] + a;
+        rect.c = origin[axis_b] + c;
+        rect.w = w;
+        rect.h = h;
+        rect.value = value;
+        sink(rect);
       }
     }
   }
-  off[quad] = static_cast<Index>(4 * quad);
-  coords->SetNumberOfTuples(static_cast<vtkIdType>(next_point));
-  coords->Squeeze();
-  offsets->SetNumberOfValues(static_cast<vtkIdType>(quad + 1));
-  connectivity->SetNumberOfValues(static_cast<vtkIdType>(4 * quad));
-  p->SetNumberOfValues(static_cast<vtkIdType>(quad));
-  axis->SetNumberOfValues(static_cast<vtkIdType>(quad));
-
-  vtkNew<vtkPoints> points;
-  points->SetData(coords);
-  vtkNew<vtkCellArray> polys;
-  polys->SetData(offsets, connectivity);
-  auto poly = vtkSmartPointer<vtkPolyData>::New();
-  poly->SetPoints(points);
-  poly->SetPolys(polys);
-  poly->GetCellData()->AddArray(axis);
-  poly->GetCellData()->SetScalars(p);
-  if (stats) {
-    stats->cells = cells;
-    stats->faces = faces;
-    stats->quads = quad;
-    stats->points = static_cast<std::size_t>(next_point);
-    stats->blocks = n_blocks;
-  }
-  return poly;
 }
 
-vtkSmartPointer<vtkPolyData> buildFaces(const SelectedBlocks& blocks, double resolution, bool merge,
-                                        const BlockValues& values_of, VoxelMeshStats* stats) {
+/// The quads of a face mesh under construction: points, cells and their "p" and "normal_axis".
+template <class Index>
+class QuadWriter {
+ public:
+  QuadWriter(std::size_t max_quads, std::size_t max_points, double resolution)
+      : resolution_(resolution) {
+    coords_->SetNumberOfComponents(3);
+    coords_->SetNumberOfTuples(static_cast<vtkIdType>(max_points));
+    offsets_->SetNumberOfValues(static_cast<vtkIdType>(max_quads + 1));
+    connectivity_->SetNumberOfValues(static_cast<vtkIdType>(4 * max_quads));
+    p_->SetName("p");
+    p_->SetNumberOfValues(static_cast<vtkIdType>(max_quads));
+    axis_->SetName("normal_axis");
+    axis_->SetNumberOfValues(static_cast<vtkIdType>(max_quads));
+  }
+
+  /// Corner k (0..3, counter-clockwise from outside) of `rect`, as global vertex indices.
+  static std::array<std::int64_t, 3> corner(const FaceRect& rect, int k) {
+    const int d = rect.d;
+    const int normal = d / 2;
+    std::array<std::int64_t, 3> v{};
+    v[static_cast<std::size_t>(normal)] = std::int64_t(rect.plane) + kCorners[d][k][normal];
+    v[static_cast<std::size_t>(axisA(d))] =
+        std::int64_t(rect.a) + std::int64_t(kCorners[d][k][axisA(d)]) * rect.w;
+    v[static_cast<std::size_t>(axisC(d))] =
+        std::int64_t(rect.c) + std::int64_t(kCorners[d][k][axisC(d)]) * rect.h;
+    return v;
+  }
+
+  /// Appends a point at `block_origin` + `local` vertex steps (metres); returns its id.
+  Index addPoint(const double* block_origin, const std::array<std::int64_t, 3>& local) {
+    float* out = coords_->GetPointer(0) + 3 * static_cast<std::size_t>(points_);
+    for (std::size_t i = 0; i < 3; ++i)
+      out[i] = static_cast<float>(block_origin[i] + static_cast<double>(local[i]) * resolution_);
+    return points_++;
+  }
+
+  /// Appends the quad of `rect` with the point ids of its four corners.
+  void addQuad(const FaceRect& rect, const Index (&ids)[4]) {
+    offsets_->GetPointer(0)[quads_] = static_cast<Index>(4 * quads_);
+    std::copy(ids, ids + 4, connectivity_->GetPointer(0) + 4 * quads_);
+    p_->GetPointer(0)[quads_] = rect.value;
+    axis_->GetPointer(0)[quads_] = rect.d;
+    ++quads_;
+  }
+
+  std::size_t quads() const { return quads_; }
+  std::size_t points() const { return static_cast<std::size_t>(points_); }
+
+  vtkSmartPointer<vtkPolyData> finish() {
+    offsets_->GetPointer(0)[quads_] = static_cast<Index>(4 * quads_);
+    coords_->SetNumberOfTuples(static_cast<vtkIdType>(points_));
+    coords_->Squeeze();
+    offsets_->SetNumberOfValues(static_cast<vtkIdType>(quads_ + 1));
+    connectivity_->SetNumberOfValues(static_cast<vtkIdType>(4 * quads_));
+    p_->SetNumberOfValues(static_cast<vtkIdType>(quads_));
+    axis_->SetNumberOfValues(static_cast<vtkIdType>(quads_));
+    vtkNew<vtkPoints> points;
+    points->SetData(coords_);
+    vtkNew<vtkCellArray> polys;
+    polys->SetData(offsets_, connectivity_);
+    auto poly = vtkSmartPointer<vtkPolyData>::New();
+    poly->SetPoints(points);
+    poly->SetPolys(polys);
+    poly->GetCellData()->AddArray(axis_);
+    poly->GetCellData()->SetScalars(p_);
+    return poly;
+  }
+
+ private:
+  using IndexArray =
+      std::conditional_t<std::is_same_v<Index, vtkTypeInt32>, vtkTypeInt32Array, vtkTypeInt64Array>;
+  double resolution_;
+  vtkNew<vtkFloatArray> coords_;
+  vtkNew<IndexArray> offsets_;
+  vtkNew<IndexArray> connectivity_;
+  vtkNew<vtkFloatArray> p_;
+  vtkNew<vtkUnsignedCharArray> axis_;
+  std::size_t quads_ = 0;
+  Index points_ = 0;
+};
+
+/// The face meshes of the selected blocks: one (vertices shared inside a block) or, with
+/// `by_direction`, one per face direction (four vertices of its own per quad).
+template <class Index>
+std::vector<vtkSmartPointer<vtkPolyData>> facesToPolyData(
+    const SelectedBlocks& blocks, double resolution, const VoxelSelection& selection,
+    bool by_direction, const BlockValues& values_of, VoxelMeshStats* stats) {
+  const bool merge = selection.merge;
+  const bool through_solid = merge && selection.merge_through_solid;
+  const std::size_t n_blocks = blocks.keys.size();
+  std::vector<FaceMasks> masks(n_blocks);
+  std::size_t faces = 0;
+  std::size_t faces_of[6] = {};
+  std::size_t cells = 0;
+  for (std::size_t b = 0; b < n_blocks; ++b) {
+    masks[b] = exposedFaces(blocks, b);
+    for (int d = 0; d < 6; ++d)
+      faces_of[d] += static_cast<std::size_t>(masks[b].count_of[d]);
+    faces += static_cast<std::size_t>(masks[b].count);
+    cells += static_cast<std::size_t>(blocks.masks[b].count());
+  }
+
+  // Quads never outnumber faces, vertices never outnumber 4 per face.
+  std::vector<QuadWriter<Index>> writers;
+  writers.reserve(6);
+  for (int d = 0; d < (by_direction ? 6 : 1); ++d) {
+    const std::size_t n = by_direction ? faces_of[d] : faces;
+    writers.emplace_back(n, 4 * n, resolution);
+  }
+  std::vector<float> cell_values(kBlockCells, 0.0f);
+  if (!by_direction) {
+    QuadWriter<Index>& writer = writers.front();
+    // Vertex ids of the current block's 9^3 vertex lattice, valid where stamp == block + 1.
+    std::vector<Index> vertex_id(kBlockVertices);
+    std::vector<std::uint32_t> stamp(kBlockVertices, 0);
+    for (std::size_t b = 0; b < n_blocks; ++b) {
+      if (masks[b].count == 0)
+        continue;
+      values_of(b, cell_values.data());
+      const auto mark = static_cast<std::uint32_t>(b) + 1;
+      const BlockKey& key = blocks.keys[b];
+      // World position of the block's lowest corner, in doubles (large indices stay exact).
+      const std::int64_t lowest[3] = {std::int64_t(key.x) * kBlockEdge,
+                                      std::int64_t(key.y) * kBlockEdge,
+                                      std::int64_t(key.z) * kBlockEdge};
+      const double origin[3] = {static_cast<double>(lowest[0]) * resolution,
+                                static_cast<double>(lowest[1]) * resolution,
+                                static_cast<double>(lowest[2]) * resolution};
+      blockRectangles(
+          blocks, masks[b], b, cell_values.data(), merge, through_solid, [&](const FaceRect& rect) {
+            Index ids[4];
+            for (int k = 0; k < 4; ++k) {
+              std::array<std::int64_t, 3> v = QuadWriter<Index>::corner(rect, k);
+              for (std::size_t i = 0; i < 3; ++i)
+                v[i] -= lowest[i];
+              const auto at =
+                  static_cast<std::size_t>(v[0] + kVertexEdge * (v[1] + kVertexEdge * v[2]));
+              if (stamp[at] != mark) {
+                stamp[at] = mark;
+                vertex_id[at] = writer.addPoint(origin, v);
+              }
+              ids[k] = vertex_id[at];
+            }
+            writer.addQuad(rect, ids);
+          });
+    }
+  } else {
+    const double origin[3] = {0.0, 0.0, 0.0};
+    for (std::size_t b = 0; b < n_blocks; ++b) {
+      if (masks[b].count == 0)
+        continue;
+      values_of(b, cell_values.data());
+      blockRectangles(blocks, masks[b], b, cell_values.data(), merge, through_solid,
+                      [&](const FaceRect& rect) {
+                        QuadWriter<Index>& writer = writers[rect.d];
+                        Index ids[4];
+                        for (int k = 0; k < 4; ++k)
+                          ids[k] = writer.addPoint(origin, QuadWriter<Index>::corner(rect, k));
+                        writer.addQuad(rect, ids);
+                      });
+    }
+  }
+  std::vector<vtkSmartPointer<vtkPolyData>> meshes;
+  if (stats)
+    *stats = VoxelMeshStats{cells, faces, 0, 0, n_blocks};
+  for (QuadWriter<Index>& writer : writers) {
+    meshes.push_back(writer.finish());
+    if (stats) {
+      stats->quads += writer.quads();
+      stats->points += writer.points();
+    }
+  }
+  return meshes;
+}
+
+std::vector<vtkSmartPointer<vtkPolyData>> buildFaces(
+    const SelectedBlocks& blocks, double resolution, const VoxelSelection& selection,
+    bool by_direction, const BlockValues& values_of, VoxelMeshStats* stats) {
   std::size_t faces_bound = 0;
   for (const BlockMask& m : blocks.masks)
     faces_bound += 6 * static_cast<std::size_t>(m.count());
-  if (4 * faces_bound < static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
-    return facesToPolyData<vtkTypeInt32>(blocks, resolution, merge, values_of, stats);
-  return facesToPolyData<vtkTypeInt64>(blocks, resolution, merge, values_of, stats);
+  if (4 * faces_bound < static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max())) {
+    return facesToPolyData<vtkTypeInt32>(blocks, resolution, selection, by_direction, values_of,
+                                         stats);
+  }
+  return facesToPolyData<vtkTypeInt64>(blocks, resolution, selection, by_direction, values_of,
+                                       stats);
+}
+
+/// The meshes of buildFaces as the one mesh or the six of the public functions.
+vtkSmartPointer<vtkPolyData> single(const std::vector<vtkSmartPointer<vtkPolyData>>& meshes) {
+  return meshes.front();
+}
+VoxelFaceMeshes sixOf(const std::vector<vtkSmartPointer<vtkPolyData>>& meshes) {
+  VoxelFaceMeshes out;
+  std::copy(meshes.begin(), meshes.end(), out.begin());
+  return out;
 }
 
 /// Clears the z layers of `mask` (block z index bz) whose cell centres lie outside the limits.
@@ -303,11 +463,9 @@ void zLimits(const VoxelSelection& selection, double resolution, std::int32_t& l
   }
 }
 
-}  // namespace
-
-vtkSmartPointer<vtkPolyData> buildVoxelFaceMesh(const VoxelGrid& grid,
-                                                const VoxelSelection& selection,
-                                                VoxelMeshStats* stats) {
+std::vector<vtkSmartPointer<vtkPolyData>> selectedFaces(const VoxelGrid& grid,
+                                                        const VoxelSelection& selection,
+                                                        bool by_direction, VoxelMeshStats* stats) {
   const ProbabilityRange& range = selection.range;
   if (!(range.min >= 0.0 && range.max <= 1.0 && range.min <= range.max)) {
     throw InvalidArgument("probability range must satisfy 0 <= min <= max <= 1");
@@ -353,12 +511,13 @@ vtkSmartPointer<vtkPolyData> buildVoxelFaceMesh(const VoxelGrid& grid,
         values[offset] = static_cast<float>(probabilityOf(l, tau));
     });
   };
-  return buildFaces(blocks, grid.resolution(), selection.merge, values_of, stats);
+  return buildFaces(blocks, grid.resolution(), selection, by_direction, values_of, stats);
 }
 
-vtkSmartPointer<vtkPolyData> buildUnknownFaceMesh(const VoxelGrid& grid,
-                                                  const VoxelSelection& selection,
-                                                  VoxelMeshStats* stats, std::size_t max_cells) {
+std::vector<vtkSmartPointer<vtkPolyData>> unknownFaces(const VoxelGrid& grid,
+                                                       const VoxelSelection& selection,
+                                                       bool by_direction, VoxelMeshStats* stats,
+                                                       std::size_t max_cells) {
   const CellBox box = grid.bounds();
   SelectedBlocks blocks;
   if (!box.isEmpty()) {
@@ -395,7 +554,31 @@ vtkSmartPointer<vtkPolyData> buildUnknownFaceMesh(const VoxelGrid& grid,
   const BlockValues values_of = [](std::size_t, float* values) {
     std::fill(values, values + kBlockCells, 0.5f);
   };
-  return buildFaces(blocks, grid.resolution(), selection.merge, values_of, stats);
+  return buildFaces(blocks, grid.resolution(), selection, by_direction, values_of, stats);
+}
+
+}  // namespace
+
+vtkSmartPointer<vtkPolyData> buildVoxelFaceMesh(const VoxelGrid& grid,
+                                                const VoxelSelection& selection,
+                                                VoxelMeshStats* stats) {
+  return single(selectedFaces(grid, selection, false, stats));
+}
+
+VoxelFaceMeshes buildVoxelFaceMeshes(const VoxelGrid& grid, const VoxelSelection& selection,
+                                     VoxelMeshStats* stats) {
+  return sixOf(selectedFaces(grid, selection, true, stats));
+}
+
+vtkSmartPointer<vtkPolyData> buildUnknownFaceMesh(const VoxelGrid& grid,
+                                                  const VoxelSelection& selection,
+                                                  VoxelMeshStats* stats, std::size_t max_cells) {
+  return single(unknownFaces(grid, selection, false, stats, max_cells));
+}
+
+VoxelFaceMeshes buildUnknownFaceMeshes(const VoxelGrid& grid, const VoxelSelection& selection,
+                                       VoxelMeshStats* stats, std::size_t max_cells) {
+  return sixOf(unknownFaces(grid, selection, true, stats, max_cells));
 }
 
 }  // namespace pvgrid

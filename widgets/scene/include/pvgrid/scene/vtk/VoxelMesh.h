@@ -2,9 +2,11 @@
 /// \file VoxelMesh.h
 /// The exposed-face mesh of a set of voxel cells: a face is drawn when the neighbour cell across
 /// it is not in the set. Built block by block with bit masks (one 64-bit word per z layer of an
-/// 8^3 block), vertices shared inside a block, one vtkPolyData of quads for the whole grid.
+/// 8^3 block): one vtkPolyData of quads for the whole grid with vertices shared inside a block,
+/// or one per face direction for the views.
 /// Used by the voxel view and by `pvgrid export` (meshes). VTK types are forward-declared.
 
+#include <array>
 #include <cstddef>
 #include <optional>
 
@@ -30,6 +32,12 @@ struct VoxelSelection {
   /// meshing): far fewer quads for the same picture, but T-junctions between rectangles. Off:
   /// one quad per exposed cell face (watertight, what exports want).
   bool merge = false;
+  /// With `merge`: let a rectangle also span face positions that lie inside the selection (the
+  /// cell in front of the position is selected), so that faces around a cell standing out of a
+  /// plane, or beside a wall, join. Those parts are hidden by the selection's own faces, so an
+  /// opaque view shows the same picture with fewer quads; the mesh is then no longer a surface
+  /// (faces overlap the solid), so it is for opaque drawing only, never for exports.
+  bool merge_through_solid = false;
 };
 
 /// Counts of a built face mesh.
@@ -57,6 +65,16 @@ vtkSmartPointer<vtkPolyData> buildVoxelFaceMesh(const VoxelGrid& grid,
                                                 const VoxelSelection& selection = {},
                                                 VoxelMeshStats* stats = nullptr);
 
+/// One face mesh per face direction (-x, +x, -y, +y, -z, +z); none is null.
+using VoxelFaceMeshes = std::array<vtkSmartPointer<vtkPolyData>, 6>;
+
+/// The faces of buildVoxelFaceMesh split by direction (the mesh of direction d holds the faces
+/// with normal_axis d), each quad with four vertices of its own, so that a vertex can carry its
+/// quad's colour and a view can skip a direction that faces away from the camera. Quads are
+/// ordered block by block, then by slice. stats counts all six meshes.
+VoxelFaceMeshes buildVoxelFaceMeshes(const VoxelGrid& grid, const VoxelSelection& selection = {},
+                                     VoxelMeshStats* stats = nullptr);
+
 /// The exposed faces of the never-observed cells inside grid.bounds() (clipped by
 /// selection.max_z / min_z; selection.range is ignored), "p" = 0.5 on every face. Throws
 /// InvalidArgument when the bounds hold more than `max_cells` cells.
@@ -64,5 +82,10 @@ vtkSmartPointer<vtkPolyData> buildUnknownFaceMesh(const VoxelGrid& grid,
                                                   const VoxelSelection& selection = {},
                                                   VoxelMeshStats* stats = nullptr,
                                                   std::size_t max_cells = std::size_t(64) << 20);
+
+/// The faces of buildUnknownFaceMesh split by direction, as buildVoxelFaceMeshes.
+VoxelFaceMeshes buildUnknownFaceMeshes(const VoxelGrid& grid, const VoxelSelection& selection = {},
+                                       VoxelMeshStats* stats = nullptr,
+                                       std::size_t max_cells = std::size_t(64) << 20);
 
 }  // namespace pvgrid
