@@ -115,6 +115,7 @@ int main(int argc, char** argv) {
     VoxelSelection selection;  // as buildVoxelActors selects an opaque layer's cells
     selection.merge = true;
     selection.merge_through_solid = true;
+    selection.group_by_opening = true;
     const VoxelFaceMeshes meshes = buildVoxelFaceMeshes(grid, selection, &stats);
     builds.push_back(msSince(start));
   }

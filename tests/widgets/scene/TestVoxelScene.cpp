@@ -65,6 +65,15 @@ std::vector<VoxelKey> cube(const VoxelKey& lo, int n) {
   return keys;
 }
 
+/// A merging selection of the occupied cells, with the opaque view's options as given.
+VoxelSelection mergedSelection(bool through_solid, bool by_opening) {
+  VoxelSelection selection;
+  selection.merge = true;
+  selection.merge_through_solid = through_solid;
+  selection.group_by_opening = by_opening;
+  return selection;
+}
+
 vtkIdType faceCount(const VoxelGrid& grid, const VoxelSelection& selection = {}) {
   return buildVoxelFaceMesh(grid, selection)->GetNumberOfPolys();
 }
@@ -273,29 +282,69 @@ class TestVoxelScene : public QObject {
                keys.end());
     keys.push_back({2, 2, 1});
     const auto grid = gridWith(keys);
-    VoxelSelection merged;
-    merged.merge = true;
     VoxelMeshStats plain;
-    buildVoxelFaceMesh(*grid, merged, &plain);
-    merged.merge_through_solid = true;
+    buildVoxelFaceMesh(*grid, mergedSelection(false, false), &plain);
     VoxelMeshStats through;
-    const VoxelFaceMeshes meshes = buildVoxelFaceMeshes(*grid, merged, &through);
+    const VoxelFaceMeshes meshes =
+        buildVoxelFaceMeshes(*grid, mergedSelection(true, false), &through);
     QCOMPARE(through.faces, plain.faces);
     // Bottom 1, slab sides 4, the cell's top and sides 5, the slab's top 1.
     QCOMPARE(through.quads, std::size_t(11));
     QVERIFY2(plain.quads > 11, qPrintable(QString::number(plain.quads)));
-    QCOMPARE(meshes[5]->GetNumberOfCells(), vtkIdType(2));  // +z: slab top and cell top
+    QCOMPARE(meshes.size(), std::size_t(6));  // one group per direction
     // Four vertices of its own per quad, each direction in its own mesh.
     for (int d = 0; d < 6; ++d) {
-      vtkPolyData* mesh = meshes[static_cast<std::size_t>(d)];
-      QCOMPARE(mesh->GetNumberOfPoints(), 4 * mesh->GetNumberOfCells());
-      vtkDataArray* axis = mesh->GetCellData()->GetArray("normal_axis");
-      for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+      const VoxelFaceGroup& group = meshes[static_cast<std::size_t>(d)];
+      QCOMPARE(group.direction, d);
+      QCOMPARE(group.opening, -1);
+      QCOMPARE(group.mesh->GetNumberOfPoints(), 4 * group.mesh->GetNumberOfCells());
+      vtkDataArray* axis = group.mesh->GetCellData()->GetArray("normal_axis");
+      for (vtkIdType c = 0; c < group.mesh->GetNumberOfCells(); ++c)
         QCOMPARE(static_cast<int>(axis->GetTuple1(c)), d);
     }
+    QCOMPARE(meshes[5].mesh->GetNumberOfCells(), vtkIdType(2));  // +z: slab top and cell top
     double b[6];
-    meshes[5]->GetBounds(b);
+    meshes[5].mesh->GetBounds(b);
     QVERIFY(std::abs(b[1] - 0.6) < 1e-6 && std::abs(b[3] - 0.6) < 1e-6);
+  }
+
+  void facesIntoAPocketOpenBelowAreGroupedByTheirOpening() {
+    // A 5 x 5 slab whose middle cell is lifted by one: the empty cell under it is closed on
+    // every side but the bottom, so the five faces around it are seen only from below.
+    std::vector<VoxelKey> keys;
+    for (int y = 0; y < 5; ++y) {
+      for (int x = 0; x < 5; ++x)
+        keys.push_back({x, y, x == 2 && y == 2 ? 1 : 0});
+    }
+    const auto grid = gridWith(keys);
+    VoxelMeshStats plain;
+    buildVoxelFaceMeshes(*grid, mergedSelection(true, false), &plain);
+    VoxelMeshStats grouped;
+    const VoxelFaceMeshes groups =
+        buildVoxelFaceMeshes(*grid, mergedSelection(true, true), &grouped);
+    QCOMPARE(grouped.faces, plain.faces);
+    int pocket_faces = 0;
+    for (const VoxelFaceGroup& group : groups) {
+      if (group.opening < 0)
+        continue;
+      QCOMPARE(group.opening, 4);  // -z
+      QCOMPARE(group.mesh->GetNumberOfCells(), vtkIdType(1));
+      pocket_faces += 1;
+      double b[6];
+      group.mesh->GetBounds(b);
+      QVERIFY(b[5] <= 0.1 + 1e-6);  // all of them in the slab's layer
+      // Skipped from above, drawn from below.
+      vtkNew<vtkCamera> camera;
+      camera->SetFocalPoint(0.25, 0.25, 0.0);
+      camera->SetPosition(3.0, 3.0, 2.0);
+      const bool away_from_above =
+          facesAwayFromCamera(group.direction, b, *camera) || facesAwayFromCamera(4, b, *camera);
+      QVERIFY(away_from_above);
+      camera->SetPosition(0.25, 0.25, -2.0);
+      QVERIFY(!facesAwayFromCamera(4, b, *camera));
+    }
+    // +x, -x, +y, -y of the four neighbours and -z of the lifted cell.
+    QCOMPARE(pocket_faces, 5);
   }
 
   void aDirectionSeenFromBehindIsSkipped() {

@@ -44,7 +44,12 @@ bool FaceDirectionActor::facesAway(vtkViewport* viewport) {
     return false;
   vtkCamera* camera = renderer->GetActiveCamera();
   const double* bounds = mapper->GetBounds();
-  return camera && bounds && facesAwayFromCamera(direction_, bounds, *camera);
+  if (!camera || !bounds || bounds[0] > bounds[1])
+    return false;
+  // A pocket's faces are seen only through its open side: from beyond that side's planes, which
+  // is the test of a face of that direction on the same bounds.
+  return facesAwayFromCamera(direction_, bounds, *camera) ||
+         (opening_ >= 0 && facesAwayFromCamera(opening_, bounds, *camera));
 }
 
 int FaceDirectionActor::RenderOpaqueGeometry(vtkViewport* viewport) {

@@ -9,6 +9,7 @@
 #include <vtkLookupTable.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
@@ -101,19 +102,17 @@ vtkSmartPointer<FaceDirectionActor> faceActor(vtkPolyData* mesh, int d, double o
   return actor;
 }
 
-/// Colours each non-empty mesh of `meshes` and adds its actor to `out`.
+/// Colours each group of `meshes` and adds its actor to `out`.
 std::vector<vtkSmartPointer<FaceDirectionActor>> faceActors(const VoxelFaceMeshes& meshes,
                                                             vtkLookupTable* table, const Rgb& flat,
                                                             double opacity, LayerProps& out) {
   std::vector<vtkSmartPointer<FaceDirectionActor>> actors;
-  for (int d = 0; d < 6; ++d) {
-    vtkPolyData* mesh = meshes[static_cast<std::size_t>(d)];
-    if (mesh->GetNumberOfCells() == 0)
-      continue;
-    addFaceColors(mesh, table, flat);
-    actors.push_back(faceActor(mesh, d, opacity));
+  for (const VoxelFaceGroup& group : meshes) {
+    addFaceColors(group.mesh, table, flat);
+    actors.push_back(faceActor(group.mesh, group.direction, opacity));
+    actors.back()->setOpening(group.opening);
     out.props.push_back(actors.back());
-    out.bounds.extend(aabbFromBounds(mesh->GetBounds()));
+    out.bounds.extend(aabbFromBounds(group.mesh->GetBounds()));
   }
   return actors;
 }
@@ -125,19 +124,39 @@ int coarseLevels(double resolution) {
   return resolution * 2.0 <= 1.0 ? 1 : 0;
 }
 
-/// Gives each actor the mapper of a coarse copy of the same selection and direction.
-void addCoarseDetail(const VoxelGrid& grid, const VoxelSelection& selection, vtkLookupTable* table,
+/// Gives the actors a coarse copy of the same selection: the faces of direction d to the first
+/// actor of d that any camera in front of d can see (opening -1; added with an empty full mesh
+/// when there is none), an empty mesh to the others (the pocket groups of the full mesh).
+void addCoarseDetail(const VoxelGrid& grid, VoxelSelection selection, vtkLookupTable* table,
                      const VoxelLayer& layer,
-                     const std::vector<vtkSmartPointer<FaceDirectionActor>>& actors) {
+                     std::vector<vtkSmartPointer<FaceDirectionActor>> actors, LayerProps& out) {
   const int levels = coarseLevels(grid.resolution());
   if (levels == 0)
     return;
   const VoxelGrid coarse_grid = coarsenGrid(grid, levels);
+  selection.group_by_opening = false;
   const VoxelFaceMeshes coarse = buildVoxelFaceMeshes(coarse_grid, selection);
+  vtkNew<vtkPolyData> empty;
+  empty->SetPoints(vtkNew<vtkPoints>());
+  empty->SetPolys(vtkNew<vtkCellArray>());
+  for (const VoxelFaceGroup& group : coarse) {
+    addFaceColors(group.mesh, table, layer.flat_color);
+    const auto wide = std::find_if(actors.begin(), actors.end(), [&](const auto& actor) {
+      return actor->direction() == group.direction && actor->opening() < 0 &&
+             !actor->hasCoarseMapper();
+    });
+    if (wide != actors.end()) {
+      (*wide)->setCoarseMapper(faceMapper(group.mesh));
+      continue;
+    }
+    vtkSmartPointer<FaceDirectionActor> added = faceActor(empty, group.direction, layer.opacity);
+    added->setCoarseMapper(faceMapper(group.mesh));
+    actors.push_back(added);
+    out.props.push_back(added);
+  }
   for (const auto& actor : actors) {
-    vtkPolyData* mesh = coarse[static_cast<std::size_t>(actor->direction())];
-    addFaceColors(mesh, table, layer.flat_color);
-    actor->setCoarseMapper(faceMapper(mesh));
+    if (!actor->hasCoarseMapper())
+      actor->setCoarseMapper(faceMapper(empty));
   }
 }
 
@@ -153,6 +172,7 @@ LayerProps buildVoxelActors(const VoxelLayer& layer, VoxelMeshStats* stats) {
   selection.merge = true;
   // An opaque layer hides its own interior, so rectangles may run through it.
   selection.merge_through_solid = layer.opacity >= 1.0;
+  selection.group_by_opening = layer.opacity >= 1.0;
   VoxelMeshStats built;
   const VoxelFaceMeshes meshes = buildVoxelFaceMeshes(grid, selection, &built);
   if (stats)
@@ -172,11 +192,12 @@ LayerProps buildVoxelActors(const VoxelLayer& layer, VoxelMeshStats* stats) {
   }
   const auto actors = faceActors(meshes, table, layer.flat_color, layer.opacity, out);
   if (layer.level_of_detail && built.quads >= layer.lod_min_quads)
-    addCoarseDetail(grid, selection, table, layer, actors);
+    addCoarseDetail(grid, selection, table, layer, actors, out);
 
   // The translucent hulls show their inside: no rectangles through it.
   VoxelSelection hull_selection = selection;
   hull_selection.merge_through_solid = false;
+  hull_selection.group_by_opening = false;
   LayerProps hulls;
   if (layer.show_free) {
     hull_selection.range = {0.0, grid.options().occupancy_threshold, false};

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <type_traits>
 #include <unordered_map>
 #include <vector>
@@ -138,6 +139,63 @@ void toSliceMasks(const std::uint64_t (&layers)[kBlockEdge], int normal,
 /// Fills `values[offset]` with the colour scalar of every selected cell of selected block b.
 using BlockValues = std::function<void(std::size_t b, float* values)>;
 
+/// FaceRect::opening of faces whose empty front cell is open on more than one side.
+constexpr std::uint8_t kOpenWide = 6;
+
+/// The selected cells of a block and a 2-cell border from its 26 neighbours: bit x + 2 of
+/// rows[z + 2][y + 2] for local x, y, z in [-2, 9].
+struct PaddedCells {
+  std::uint16_t rows[kBlockEdge + 4][kBlockEdge + 4] = {};
+
+  PaddedCells(const SelectedBlocks& blocks, const BlockKey& key) {
+    for (int bz = -1; bz <= 1; ++bz) {
+      for (int by = -1; by <= 1; ++by) {
+        for (int bx = -1; bx <= 1; ++bx) {
+          const BlockMask& m = blocks.find({key.x + bx, key.y + by, key.z + bz});
+          if (m.none())
+            continue;
+          for (int z = 0; z < kBlockEdge; ++z) {
+            const int pz = bz * kBlockEdge + z + 2;
+            if (pz < 0 || pz >= kBlockEdge + 4 || m.words[z] == 0)
+              continue;
+            for (int y = 0; y < kBlockEdge; ++y) {
+              const int py = by * kBlockEdge + y + 2;
+              if (py < 0 || py >= kBlockEdge + 4)
+                continue;
+              const auto row = static_cast<unsigned>((m.words[z] >> (8 * y)) & 0xFFu);
+              const unsigned placed = bx < 0 ? row >> 6 : bx == 0 ? row << 2 : (row & 3u) << 10;
+              rows[pz][py] = static_cast<std::uint16_t>(rows[pz][py] | placed);
+            }
+          }
+        }
+      }
+    }
+  }
+  bool selected(int x, int y, int z) const { return (rows[z + 2][y + 2] >> (x + 2)) & 1u; }
+};
+
+/// Unit steps of the six directions -x, +x, -y, +y, -z, +z.
+constexpr int kStep[6][3] = {{-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}, {0, 0, -1}, {0, 0, 1}};
+
+/// The opening of the face of local cell (x, y, z) in direction d: the only side of the empty
+/// cell in front of it whose neighbour is not selected (a pocket, seen only through that side),
+/// d itself for a closed cell, kOpenWide otherwise.
+std::uint8_t openingOf(const PaddedCells& cells, int x, int y, int z, int d) {
+  const int ax = x + kStep[d][0];
+  const int ay = y + kStep[d][1];
+  const int az = z + kStep[d][2];
+  const int back = d ^ 1;  // the side towards the face's own cell
+  int open = -1;
+  for (int s = 0; s < 6; ++s) {
+    if (s == back || cells.selected(ax + kStep[s][0], ay + kStep[s][1], az + kStep[s][2]))
+      continue;
+    if (open >= 0)
+      return kOpenWide;
+    open = s;
+  }
+  return static_cast<std::uint8_t>(open >= 0 ? open : d);
+}
+
 /// A rectangle of faces of one direction in global cell indices: `plane` along the normal (the
 /// cell index whose face it is), [a, a + w) and [c, c + h) along the other two axes in x, y, z
 /// order.
@@ -148,6 +206,8 @@ struct FaceRect {
   std::int32_t w = 1;
   std::int32_t h = 1;
   std::uint8_t d = 0;
+  /// The only open side (0..5) of the empty cell in front of the faces, or kOpenWide.
+  std::uint8_t opening = kOpenWide;
   float value = 0.0f;
 };
 
@@ -164,9 +224,13 @@ constexpr int axisC(int d) {
 /// positions when `through_solid`. `cell_values` holds the block's values by cell offset.
 template <class Sink>
 void blockRectangles(const SelectedBlocks& blocks, const FaceMasks& masks, std::size_t b,
-                     const float* cell_values, bool merge, bool through_solid, Sink&& sink) {
+                     const float* cell_values, bool merge, bool through_solid, bool by_opening,
+                     Sink&& sink) {
   const BlockKey& key = blocks.keys[b];
   const std::int32_t origin[3] = {key.x * kBlockEdge, key.y * kBlockEdge, key.z * kBlockEdge};
+  std::optional<PaddedCells> padded;
+  if (by_opening)
+    padded.emplace(blocks, key);
   for (int d = 0; d < 6; ++d) {
     const int normal = d / 2;
     const int axis_a = axisA(d);
@@ -185,56 +249,73 @@ void blockRectangles(const SelectedBlocks& blocks, const FaceMasks& masks, std::
     if (through_solid)
       toSliceMasks(masks.covered[d], normal, cover_of);
     for (int slice = 0; slice < kBlockEdge; ++slice) {
-      std::uint64_t todo = todo_of[slice];
-      const std::uint64_t cover = cover_of[slice];
-      while (todo != 0) {
-        const int first = __builtin_ctzll(todo);
-        const int a = first & 7;
-        const int c = first >> 3;
-        const float value = cell_values[offsetOf(slice, a, c)];
-        int w = 1;
-        int h = 1;
-        if (!merge) {
-          todo &= todo - 1;
-        } else {
-          // Covered positions (inside the solid) may be spanned, never end the rectangle.
-          const auto usable = [&](int aa, int cc) {
-            const int bit = aa + 8 * cc;
-            return ((cover >> bit) & 1u) ||
-                   (((todo >> bit) & 1u) && cell_values[offsetOf(slice, aa, cc)] == value);
-          };
-          while (a + w < kBlockEdge && usable(a + w, c))
-            ++w;
-          while (c + h < kBlockEdge) {
-            bool row = true;
-            for (int i = 0; i < w && row; ++i)
-              row = usable(a + i, c + h);
-            if (!row)
-              break;
-            ++h;
-          }
-          const auto rectangle = [](int a0, int width, int c0, int height) {
-            const std::uint64_t run = ((std::uint64_t(1) << width) - 1) << a0;
-            std::uint64_t bits = 0;
-            for (int j = 0; j < height; ++j)
-              bits |= run << (8 * (c0 + j));
-            return bits;
-          };
-          while (w > 1 && (todo & rectangle(a + w - 1, 1, c, h)) == 0)
-            --w;
-          while (h > 1 && (todo & rectangle(a, w, c + h - 1, 1)) == 0)
-            --h;
-          todo &= ~rectangle(a, w, c, h);
+      // The faces of the slice by opening (all kOpenWide unless by_opening).
+      std::uint64_t todo_by[kOpenWide + 1] = {};
+      todo_by[kOpenWide] = todo_of[slice];
+      if (padded) {
+        todo_by[kOpenWide] = 0;
+        for (std::uint64_t bits = todo_of[slice]; bits != 0; bits &= bits - 1) {
+          const int bit = __builtin_ctzll(bits);
+          int cell[3];
+          cell[normal] = slice;
+          cell[axis_a] = bit & 7;
+          cell[axis_b] = bit >> 3;
+          todo_by[openingOf(*padded, cell[0], cell[1], cell[2], d)] |= std::uint64_t(1) << bit;
         }
-        FaceRect rect;
-        rect.d = static_cast<std::uint8_t>(d);
-        rect.plane = origin[normal] + slice;
-        rect.a = origin[axis_a] + a;
-        rect.c = origin[axis_b] + c;
-        rect.w = w;
-        rect.h = h;
-        rect.value = value;
-        sink(rect);
+      }
+      const std::uint64_t cover = cover_of[slice];
+      for (int opening = 0; opening <= kOpenWide; ++opening) {
+        std::uint64_t todo = todo_by[opening];
+        while (todo != 0) {
+          const int first = __builtin_ctzll(todo);
+          const int a = first & 7;
+          const int c = first >> 3;
+          const float value = cell_values[offsetOf(slice, a, c)];
+          int w = 1;
+          int h = 1;
+          if (!merge) {
+            todo &= todo - 1;
+          } else {
+            // Covered positions (inside the solid) may be spanned, never end the rectangle.
+            const auto usable = [&](int aa, int cc) {
+              const int bit = aa + 8 * cc;
+              return ((cover >> bit) & 1u) ||
+                     (((todo >> bit) & 1u) && cell_values[offsetOf(slice, aa, cc)] == value);
+            };
+            while (a + w < kBlockEdge && usable(a + w, c))
+              ++w;
+            while (c + h < kBlockEdge) {
+              bool row = true;
+              for (int i = 0; i < w && row; ++i)
+                row = usable(a + i, c + h);
+              if (!row)
+                break;
+              ++h;
+            }
+            const auto rectangle = [](int a0, int width, int c0, int height) {
+              const std::uint64_t run = ((std::uint64_t(1) << width) - 1) << a0;
+              std::uint64_t bits = 0;
+              for (int j = 0; j < height; ++j)
+                bits |= run << (8 * (c0 + j));
+              return bits;
+            };
+            while (w > 1 && (todo & rectangle(a + w - 1, 1, c, h)) == 0)
+              --w;
+            while (h > 1 && (todo & rectangle(a, w, c + h - 1, 1)) == 0)
+              --h;
+            todo &= ~rectangle(a, w, c, h);
+          }
+          FaceRect rect;
+          rect.d = static_cast<std::uint8_t>(d);
+          rect.plane = origin[normal] + slice;
+          rect.a = origin[axis_a] + a;
+          rect.c = origin[axis_b] + c;
+          rect.w = w;
+          rect.h = h;
+          rect.value = value;
+          rect.opening = static_cast<std::uint8_t>(opening);
+          sink(rect);
+        }
       }
     }
   }
@@ -244,16 +325,11 @@ void blockRectangles(const SelectedBlocks& blocks, const FaceMasks& masks, std::
 template <class Index>
 class QuadWriter {
  public:
-  QuadWriter(std::size_t max_quads, std::size_t max_points, double resolution)
-      : resolution_(resolution) {
-    coords_->SetNumberOfComponents(3);
-    coords_->SetNumberOfTuples(static_cast<vtkIdType>(max_points));
-    offsets_->SetNumberOfValues(static_cast<vtkIdType>(max_quads + 1));
-    connectivity_->SetNumberOfValues(static_cast<vtkIdType>(4 * max_quads));
-    p_->SetName("p");
-    p_->SetNumberOfValues(static_cast<vtkIdType>(max_quads));
-    axis_->SetName("normal_axis");
-    axis_->SetNumberOfValues(static_cast<vtkIdType>(max_quads));
+  QuadWriter(std::size_t expected_quads, double resolution) : resolution_(resolution) {
+    coords_.reserve(12 * expected_quads);
+    connectivity_.reserve(4 * expected_quads);
+    p_.reserve(expected_quads);
+    axis_.reserve(expected_quads);
   }
 
   /// Corner k (0..3, counter-clockwise from outside) of `rect`, as global vertex indices.
@@ -271,41 +347,53 @@ class QuadWriter {
 
   /// Appends a point at `block_origin` + `local` vertex steps (metres); returns its id.
   Index addPoint(const double* block_origin, const std::array<std::int64_t, 3>& local) {
-    float* out = coords_->GetPointer(0) + 3 * static_cast<std::size_t>(points_);
-    for (std::size_t i = 0; i < 3; ++i)
-      out[i] = static_cast<float>(block_origin[i] + static_cast<double>(local[i]) * resolution_);
+    for (std::size_t i = 0; i < 3; ++i) {
+      coords_.push_back(
+          static_cast<float>(block_origin[i] + static_cast<double>(local[i]) * resolution_));
+    }
     return points_++;
   }
 
   /// Appends the quad of `rect` with the point ids of its four corners.
   void addQuad(const FaceRect& rect, const Index (&ids)[4]) {
-    offsets_->GetPointer(0)[quads_] = static_cast<Index>(4 * quads_);
-    std::copy(ids, ids + 4, connectivity_->GetPointer(0) + 4 * quads_);
-    p_->GetPointer(0)[quads_] = rect.value;
-    axis_->GetPointer(0)[quads_] = rect.d;
-    ++quads_;
+    connectivity_.insert(connectivity_.end(), ids, ids + 4);
+    p_.push_back(rect.value);
+    axis_.push_back(rect.d);
   }
 
-  std::size_t quads() const { return quads_; }
+  std::size_t quads() const { return p_.size(); }
   std::size_t points() const { return static_cast<std::size_t>(points_); }
 
-  vtkSmartPointer<vtkPolyData> finish() {
-    offsets_->GetPointer(0)[quads_] = static_cast<Index>(4 * quads_);
-    coords_->SetNumberOfTuples(static_cast<vtkIdType>(points_));
-    coords_->Squeeze();
-    offsets_->SetNumberOfValues(static_cast<vtkIdType>(quads_ + 1));
-    connectivity_->SetNumberOfValues(static_cast<vtkIdType>(4 * quads_));
-    p_->SetNumberOfValues(static_cast<vtkIdType>(quads_));
-    axis_->SetNumberOfValues(static_cast<vtkIdType>(quads_));
+  vtkSmartPointer<vtkPolyData> finish() const {
+    const auto n = static_cast<vtkIdType>(p_.size());
+    vtkNew<vtkFloatArray> coords;
+    coords->SetNumberOfComponents(3);
+    coords->SetNumberOfTuples(static_cast<vtkIdType>(points_));
+    std::copy(coords_.begin(), coords_.end(), coords->GetPointer(0));
+    vtkNew<IndexArray> offsets;
+    offsets->SetNumberOfValues(n + 1);
+    for (vtkIdType q = 0; q <= n; ++q)
+      offsets->SetValue(q, static_cast<Index>(4 * q));
+    vtkNew<IndexArray> connectivity;
+    connectivity->SetNumberOfValues(4 * n);
+    std::copy(connectivity_.begin(), connectivity_.end(), connectivity->GetPointer(0));
+    vtkNew<vtkFloatArray> p;
+    p->SetName("p");
+    p->SetNumberOfValues(n);
+    std::copy(p_.begin(), p_.end(), p->GetPointer(0));
+    vtkNew<vtkUnsignedCharArray> axis;
+    axis->SetName("normal_axis");
+    axis->SetNumberOfValues(n);
+    std::copy(axis_.begin(), axis_.end(), axis->GetPointer(0));
     vtkNew<vtkPoints> points;
-    points->SetData(coords_);
+    points->SetData(coords);
     vtkNew<vtkCellArray> polys;
-    polys->SetData(offsets_, connectivity_);
+    polys->SetData(offsets, connectivity);
     auto poly = vtkSmartPointer<vtkPolyData>::New();
     poly->SetPoints(points);
     poly->SetPolys(polys);
-    poly->GetCellData()->AddArray(axis_);
-    poly->GetCellData()->SetScalars(p_);
+    poly->GetCellData()->AddArray(axis);
+    poly->GetCellData()->SetScalars(p);
     return poly;
   }
 
@@ -313,23 +401,23 @@ class QuadWriter {
   using IndexArray =
       std::conditional_t<std::is_same_v<Index, vtkTypeInt32>, vtkTypeInt32Array, vtkTypeInt64Array>;
   double resolution_;
-  vtkNew<vtkFloatArray> coords_;
-  vtkNew<IndexArray> offsets_;
-  vtkNew<IndexArray> connectivity_;
-  vtkNew<vtkFloatArray> p_;
-  vtkNew<vtkUnsignedCharArray> axis_;
-  std::size_t quads_ = 0;
+  std::vector<float> coords_;
+  std::vector<Index> connectivity_;
+  std::vector<float> p_;
+  std::vector<unsigned char> axis_;
   Index points_ = 0;
 };
 
-/// The face meshes of the selected blocks: one (vertices shared inside a block) or, with
-/// `by_direction`, one per face direction (four vertices of its own per quad).
+/// The face meshes of the selected blocks: one (vertices shared inside a block; direction -1) or,
+/// with `by_direction`, the non-empty groups of each direction and opening (four vertices of its
+/// own per quad).
 template <class Index>
-std::vector<vtkSmartPointer<vtkPolyData>> facesToPolyData(
-    const SelectedBlocks& blocks, double resolution, const VoxelSelection& selection,
-    bool by_direction, const BlockValues& values_of, VoxelMeshStats* stats) {
+std::vector<VoxelFaceGroup> facesToPolyData(const SelectedBlocks& blocks, double resolution,
+                                            const VoxelSelection& selection, bool by_direction,
+                                            const BlockValues& values_of, VoxelMeshStats* stats) {
   const bool merge = selection.merge;
   const bool through_solid = merge && selection.merge_through_solid;
+  const bool by_opening = by_direction && selection.group_by_opening;
   const std::size_t n_blocks = blocks.keys.size();
   std::vector<FaceMasks> masks(n_blocks);
   std::size_t faces = 0;
@@ -343,12 +431,12 @@ std::vector<vtkSmartPointer<vtkPolyData>> facesToPolyData(
     cells += static_cast<std::size_t>(blocks.masks[b].count());
   }
 
-  // Quads never outnumber faces, vertices never outnumber 4 per face.
+  // One writer, or one per direction and opening (index 7 d + opening).
+  constexpr int kGroups = kOpenWide + 1;
   std::vector<QuadWriter<Index>> writers;
-  writers.reserve(6);
-  for (int d = 0; d < (by_direction ? 6 : 1); ++d) {
-    const std::size_t n = by_direction ? faces_of[d] : faces;
-    writers.emplace_back(n, 4 * n, resolution);
+  for (int g = 0; g < (by_direction ? 6 * kGroups : 1); ++g) {
+    const bool wide = g % kGroups == kOpenWide;
+    writers.emplace_back(by_direction ? (wide ? faces_of[g / kGroups] : 0) : faces, resolution);
   }
   std::vector<float> cell_values(kBlockCells, 0.0f);
   if (!by_direction) {
@@ -369,23 +457,23 @@ std::vector<vtkSmartPointer<vtkPolyData>> facesToPolyData(
       const double origin[3] = {static_cast<double>(lowest[0]) * resolution,
                                 static_cast<double>(lowest[1]) * resolution,
                                 static_cast<double>(lowest[2]) * resolution};
-      blockRectangles(
-          blocks, masks[b], b, cell_values.data(), merge, through_solid, [&](const FaceRect& rect) {
-            Index ids[4];
-            for (int k = 0; k < 4; ++k) {
-              std::array<std::int64_t, 3> v = QuadWriter<Index>::corner(rect, k);
-              for (std::size_t i = 0; i < 3; ++i)
-                v[i] -= lowest[i];
-              const auto at =
-                  static_cast<std::size_t>(v[0] + kVertexEdge * (v[1] + kVertexEdge * v[2]));
-              if (stamp[at] != mark) {
-                stamp[at] = mark;
-                vertex_id[at] = writer.addPoint(origin, v);
-              }
-              ids[k] = vertex_id[at];
-            }
-            writer.addQuad(rect, ids);
-          });
+      blockRectangles(blocks, masks[b], b, cell_values.data(), merge, through_solid, false,
+                      [&](const FaceRect& rect) {
+                        Index ids[4];
+                        for (int k = 0; k < 4; ++k) {
+                          std::array<std::int64_t, 3> v = QuadWriter<Index>::corner(rect, k);
+                          for (std::size_t i = 0; i < 3; ++i)
+                            v[i] -= lowest[i];
+                          const auto at = static_cast<std::size_t>(
+                              v[0] + kVertexEdge * (v[1] + kVertexEdge * v[2]));
+                          if (stamp[at] != mark) {
+                            stamp[at] = mark;
+                            vertex_id[at] = writer.addPoint(origin, v);
+                          }
+                          ids[k] = vertex_id[at];
+                        }
+                        writer.addQuad(rect, ids);
+                      });
     }
   } else {
     const double origin[3] = {0.0, 0.0, 0.0};
@@ -393,9 +481,10 @@ std::vector<vtkSmartPointer<vtkPolyData>> facesToPolyData(
       if (masks[b].count == 0)
         continue;
       values_of(b, cell_values.data());
-      blockRectangles(blocks, masks[b], b, cell_values.data(), merge, through_solid,
+      blockRectangles(blocks, masks[b], b, cell_values.data(), merge, through_solid, by_opening,
                       [&](const FaceRect& rect) {
-                        QuadWriter<Index>& writer = writers[rect.d];
+                        QuadWriter<Index>& writer =
+                            writers[static_cast<std::size_t>(kGroups * rect.d + rect.opening)];
                         Index ids[4];
                         for (int k = 0; k < 4; ++k)
                           ids[k] = writer.addPoint(origin, QuadWriter<Index>::corner(rect, k));
@@ -403,22 +492,29 @@ std::vector<vtkSmartPointer<vtkPolyData>> facesToPolyData(
                       });
     }
   }
-  std::vector<vtkSmartPointer<vtkPolyData>> meshes;
+  std::vector<VoxelFaceGroup> groups;
   if (stats)
     *stats = VoxelMeshStats{cells, faces, 0, 0, n_blocks};
-  for (QuadWriter<Index>& writer : writers) {
-    meshes.push_back(writer.finish());
+  for (std::size_t g = 0; g < writers.size(); ++g) {
+    const QuadWriter<Index>& writer = writers[g];
     if (stats) {
       stats->quads += writer.quads();
       stats->points += writer.points();
     }
+    if (!by_direction) {
+      groups.push_back({-1, -1, writer.finish()});
+    } else if (writer.quads() > 0) {
+      const int opening = static_cast<int>(g % kGroups);
+      groups.push_back(
+          {static_cast<int>(g / kGroups), opening == kOpenWide ? -1 : opening, writer.finish()});
+    }
   }
-  return meshes;
+  return groups;
 }
 
-std::vector<vtkSmartPointer<vtkPolyData>> buildFaces(
-    const SelectedBlocks& blocks, double resolution, const VoxelSelection& selection,
-    bool by_direction, const BlockValues& values_of, VoxelMeshStats* stats) {
+std::vector<VoxelFaceGroup> buildFaces(const SelectedBlocks& blocks, double resolution,
+                                       const VoxelSelection& selection, bool by_direction,
+                                       const BlockValues& values_of, VoxelMeshStats* stats) {
   std::size_t faces_bound = 0;
   for (const BlockMask& m : blocks.masks)
     faces_bound += 6 * static_cast<std::size_t>(m.count());
@@ -430,14 +526,9 @@ std::vector<vtkSmartPointer<vtkPolyData>> buildFaces(
                                        stats);
 }
 
-/// The meshes of buildFaces as the one mesh or the six of the public functions.
-vtkSmartPointer<vtkPolyData> single(const std::vector<vtkSmartPointer<vtkPolyData>>& meshes) {
-  return meshes.front();
-}
-VoxelFaceMeshes sixOf(const std::vector<vtkSmartPointer<vtkPolyData>>& meshes) {
-  VoxelFaceMeshes out;
-  std::copy(meshes.begin(), meshes.end(), out.begin());
-  return out;
+/// The one mesh of buildFaces without by_direction.
+vtkSmartPointer<vtkPolyData> single(const std::vector<VoxelFaceGroup>& groups) {
+  return groups.front().mesh;
 }
 
 /// Clears the z layers of `mask` (block z index bz) whose cell centres lie outside the limits.
@@ -463,9 +554,8 @@ void zLimits(const VoxelSelection& selection, double resolution, std::int32_t& l
   }
 }
 
-std::vector<vtkSmartPointer<vtkPolyData>> selectedFaces(const VoxelGrid& grid,
-                                                        const VoxelSelection& selection,
-                                                        bool by_direction, VoxelMeshStats* stats) {
+std::vector<VoxelFaceGroup> selectedFaces(const VoxelGrid& grid, const VoxelSelection& selection,
+                                          bool by_direction, VoxelMeshStats* stats) {
   const ProbabilityRange& range = selection.range;
   if (!(range.min >= 0.0 && range.max <= 1.0 && range.min <= range.max)) {
     throw InvalidArgument("probability range must satisfy 0 <= min <= max <= 1");
@@ -514,10 +604,9 @@ std::vector<vtkSmartPointer<vtkPolyData>> selectedFaces(const VoxelGrid& grid,
   return buildFaces(blocks, grid.resolution(), selection, by_direction, values_of, stats);
 }
 
-std::vector<vtkSmartPointer<vtkPolyData>> unknownFaces(const VoxelGrid& grid,
-                                                       const VoxelSelection& selection,
-                                                       bool by_direction, VoxelMeshStats* stats,
-                                                       std::size_t max_cells) {
+std::vector<VoxelFaceGroup> unknownFaces(const VoxelGrid& grid, const VoxelSelection& selection,
+                                         bool by_direction, VoxelMeshStats* stats,
+                                         std::size_t max_cells) {
   const CellBox box = grid.bounds();
   SelectedBlocks blocks;
   if (!box.isEmpty()) {
@@ -567,7 +656,7 @@ vtkSmartPointer<vtkPolyData> buildVoxelFaceMesh(const VoxelGrid& grid,
 
 VoxelFaceMeshes buildVoxelFaceMeshes(const VoxelGrid& grid, const VoxelSelection& selection,
                                      VoxelMeshStats* stats) {
-  return sixOf(selectedFaces(grid, selection, true, stats));
+  return selectedFaces(grid, selection, true, stats);
 }
 
 vtkSmartPointer<vtkPolyData> buildUnknownFaceMesh(const VoxelGrid& grid,
@@ -578,7 +667,7 @@ vtkSmartPointer<vtkPolyData> buildUnknownFaceMesh(const VoxelGrid& grid,
 
 VoxelFaceMeshes buildUnknownFaceMeshes(const VoxelGrid& grid, const VoxelSelection& selection,
                                        VoxelMeshStats* stats, std::size_t max_cells) {
-  return sixOf(unknownFaces(grid, selection, true, stats, max_cells));
+  return unknownFaces(grid, selection, true, stats, max_cells);
 }
 
 }  // namespace pvgrid

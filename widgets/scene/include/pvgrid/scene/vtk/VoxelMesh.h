@@ -6,9 +6,9 @@
 /// or one per face direction for the views.
 /// Used by the voxel view and by `pvgrid export` (meshes). VTK types are forward-declared.
 
-#include <array>
 #include <cstddef>
 #include <optional>
+#include <vector>
 
 #include <vtkSmartPointer.h>
 
@@ -38,6 +38,12 @@ struct VoxelSelection {
   /// opaque view shows the same picture with fewer quads; the mesh is then no longer a surface
   /// (faces overlap the solid), so it is for opaque drawing only, never for exports.
   bool merge_through_solid = false;
+  /// For buildVoxelFaceMeshes: put the faces whose empty front cell is open on one side only (a
+  /// pocket, seen only through that side; a closed cell counts as open in the face's direction)
+  /// into groups of their own by that side, so that a view can skip them while its camera is
+  /// not beyond that side (FaceCulling.h). For opaque drawing only: a translucent layer shows
+  /// pockets through its own faces.
+  bool group_by_opening = false;
 };
 
 /// Counts of a built face mesh.
@@ -65,13 +71,23 @@ vtkSmartPointer<vtkPolyData> buildVoxelFaceMesh(const VoxelGrid& grid,
                                                 const VoxelSelection& selection = {},
                                                 VoxelMeshStats* stats = nullptr);
 
-/// One face mesh per face direction (-x, +x, -y, +y, -z, +z); none is null.
-using VoxelFaceMeshes = std::array<vtkSmartPointer<vtkPolyData>, 6>;
+/// Faces of one direction that can be seen from the same places.
+struct VoxelFaceGroup {
+  /// 0..5: -x, +x, -y, +y, -z, +z.
+  int direction = 0;
+  /// -1: any face of the direction; 0..5: only faces whose empty front cell is open on that side
+  /// alone (VoxelSelection::group_by_opening).
+  int opening = -1;
+  /// The faces, never null.
+  vtkSmartPointer<vtkPolyData> mesh;
+};
+/// The non-empty face groups of a selection, by direction, then opening.
+using VoxelFaceMeshes = std::vector<VoxelFaceGroup>;
 
-/// The faces of buildVoxelFaceMesh split by direction (the mesh of direction d holds the faces
-/// with normal_axis d), each quad with four vertices of its own, so that a vertex can carry its
-/// quad's colour and a view can skip a direction that faces away from the camera. Quads are
-/// ordered block by block, then by slice. stats counts all six meshes.
+/// The faces of buildVoxelFaceMesh split by direction (and by opening with
+/// selection.group_by_opening), each quad with four vertices of its own, so that a vertex can
+/// carry its quad's colour and a view can skip the groups that the camera cannot see. Quads are
+/// ordered block by block, then by slice. stats counts all groups.
 VoxelFaceMeshes buildVoxelFaceMeshes(const VoxelGrid& grid, const VoxelSelection& selection = {},
                                      VoxelMeshStats* stats = nullptr);
 
