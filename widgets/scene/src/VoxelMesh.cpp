@@ -4,11 +4,14 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <functional>
 #include <limits>
+#include <new>
 #include <optional>
 #include <type_traits>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include <vtkCellArray.h>
@@ -321,6 +324,51 @@ void blockRectangles(const SelectedBlocks& blocks, const FaceMasks& masks, std::
   }
 }
 
+/// A growing array in malloc'd memory that a VTK array can take over without a copy (realloc
+/// grows large arrays in place, where std::vector would copy them).
+template <class T>
+class GrowingArray {
+ public:
+  GrowingArray() = default;
+  GrowingArray(const GrowingArray&) = delete;
+  GrowingArray& operator=(const GrowingArray&) = delete;
+  GrowingArray(GrowingArray&& other) noexcept
+      : data_(std::exchange(other.data_, nullptr)),
+        size_(std::exchange(other.size_, 0)),
+        capacity_(std::exchange(other.capacity_, 0)) {}
+  ~GrowingArray() { std::free(data_); }
+
+  void reserve(std::size_t n) {
+    if (n <= capacity_)
+      return;
+    auto* grown = static_cast<T*>(std::realloc(data_, n * sizeof(T)));
+    if (!grown)
+      throw std::bad_alloc();
+    data_ = grown;
+    capacity_ = n;
+  }
+  void push_back(T value) {
+    if (size_ == capacity_)
+      reserve(std::max<std::size_t>(64, 2 * capacity_));
+    data_[size_++] = value;
+  }
+  std::size_t size() const { return size_; }
+
+  /// Hands the values to `array` (which frees them), leaving this empty.
+  template <class Array>
+  void moveInto(Array* array) {
+    reserve(std::max<std::size_t>(size_, 1));  // never a null pointer
+    array->SetArray(data_, static_cast<vtkIdType>(size_), 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
+    data_ = nullptr;
+    size_ = capacity_ = 0;
+  }
+
+ private:
+  T* data_ = nullptr;
+  std::size_t size_ = 0;
+  std::size_t capacity_ = 0;
+};
+
 /// The quads of a face mesh under construction: points, cells and their "p" and "normal_axis".
 template <class Index>
 class QuadWriter {
@@ -356,7 +404,8 @@ class QuadWriter {
 
   /// Appends the quad of `rect` with the point ids of its four corners.
   void addQuad(const FaceRect& rect, const Index (&ids)[4]) {
-    connectivity_.insert(connectivity_.end(), ids, ids + 4);
+    for (const Index id : ids)
+      connectivity_.push_back(id);
     p_.push_back(rect.value);
     axis_.push_back(rect.d);
   }
@@ -364,27 +413,26 @@ class QuadWriter {
   std::size_t quads() const { return p_.size(); }
   std::size_t points() const { return static_cast<std::size_t>(points_); }
 
-  vtkSmartPointer<vtkPolyData> finish() const {
+  /// The mesh of the quads written (the writer is left empty).
+  vtkSmartPointer<vtkPolyData> finish() {
     const auto n = static_cast<vtkIdType>(p_.size());
     vtkNew<vtkFloatArray> coords;
     coords->SetNumberOfComponents(3);
-    coords->SetNumberOfTuples(static_cast<vtkIdType>(points_));
-    std::copy(coords_.begin(), coords_.end(), coords->GetPointer(0));
+    coords_.moveInto(coords.GetPointer());
     vtkNew<IndexArray> offsets;
     offsets->SetNumberOfValues(n + 1);
+    Index* offset = offsets->GetPointer(0);
     for (vtkIdType q = 0; q <= n; ++q)
-      offsets->SetValue(q, static_cast<Index>(4 * q));
+      offset[q] = static_cast<Index>(4 * q);
     vtkNew<IndexArray> connectivity;
-    connectivity->SetNumberOfValues(4 * n);
-    std::copy(connectivity_.begin(), connectivity_.end(), connectivity->GetPointer(0));
+    connectivity_.moveInto(connectivity.GetPointer());
     vtkNew<vtkFloatArray> p;
     p->SetName("p");
-    p->SetNumberOfValues(n);
-    std::copy(p_.begin(), p_.end(), p->GetPointer(0));
+    p_.moveInto(p.GetPointer());
     vtkNew<vtkUnsignedCharArray> axis;
     axis->SetName("normal_axis");
-    axis->SetNumberOfValues(n);
-    std::copy(axis_.begin(), axis_.end(), axis->GetPointer(0));
+    axis_.moveInto(axis.GetPointer());
+    points_ = 0;
     vtkNew<vtkPoints> points;
     points->SetData(coords);
     vtkNew<vtkCellArray> polys;
@@ -401,10 +449,10 @@ class QuadWriter {
   using IndexArray =
       std::conditional_t<std::is_same_v<Index, vtkTypeInt32>, vtkTypeInt32Array, vtkTypeInt64Array>;
   double resolution_;
-  std::vector<float> coords_;
-  std::vector<Index> connectivity_;
-  std::vector<float> p_;
-  std::vector<unsigned char> axis_;
+  GrowingArray<float> coords_;
+  GrowingArray<Index> connectivity_;
+  GrowingArray<float> p_;
+  GrowingArray<unsigned char> axis_;
   Index points_ = 0;
 };
 
@@ -496,7 +544,7 @@ std::vector<VoxelFaceGroup> facesToPolyData(const SelectedBlocks& blocks, double
   if (stats)
     *stats = VoxelMeshStats{cells, faces, 0, 0, n_blocks};
   for (std::size_t g = 0; g < writers.size(); ++g) {
-    const QuadWriter<Index>& writer = writers[g];
+    QuadWriter<Index>& writer = writers[g];
     if (stats) {
       stats->quads += writer.quads();
       stats->points += writer.points();
