@@ -1,5 +1,6 @@
 // pvgrid_render_bench [--cells N] [--frames F] [--size WxH] [--scene terrain|walls]
-//                     [--p patches|random] [--map FILE] [--multisamples N]: the fast voxel view
+//                     [--p patches|random] [--map FILE] [--multisamples N]
+//                     [--camera top|front|side|iso]: the fast voxel view
 // (buildVoxelActors: exposed faces merged per block, one mesh per face direction) against
 // vtkGlyph3DMapper cubes, one per occupied cell, in the same run on the same map (a synthetic one,
 // a noisy terrain or a maze of walls at 5 cm, or the map FILE: .pvg, .bt or .ot), rendered headless
@@ -32,6 +33,7 @@
 #include "pvgrid/map/OccupancyOptions.h"
 #include "pvgrid/map/VoxelGrid.h"
 #include "pvgrid/offscreen/OffscreenRenderWindow.h"
+#include "pvgrid/scene/SceneSpec.h"
 #include "pvgrid/scene/vtk/Camera.h"
 #include "pvgrid/scene/vtk/MapActors.h"
 #include "pvgrid/scene/vtk/SceneBuilder.h"
@@ -84,6 +86,7 @@ int main(int argc, char** argv) {
   // No multisampling, as `pvgrid render` (Compose.cpp) and the workbench on software OpenGL
   // (ViewGraphics.cpp) draw; VTK's own default for a new window is 8.
   int multisamples = 0;
+  CameraPreset preset = CameraPreset::Iso;
   std::string map_path;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--cells"))
@@ -100,6 +103,8 @@ int main(int argc, char** argv) {
       std::sscanf(argv[i + 1], "%dx%d", &width, &height);
     else if (!std::strcmp(argv[i], "--multisamples"))
       multisamples = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--camera"))
+      preset = parseCameraPreset(argv[i + 1]);
   }
 
   const VoxelGrid grid =
@@ -135,8 +140,7 @@ int main(int argc, char** argv) {
   renderer->SetBackground(1, 1, 1);
   for (const auto& prop : fast.props)
     renderer->AddViewProp(prop);
-  fitCamera(*renderer->GetActiveCamera(), CameraPreset::Iso, bounds,
-            static_cast<double>(width) / height);
+  fitCamera(*renderer->GetActiveCamera(), preset, bounds, static_cast<double>(width) / height);
   renderer->ResetCameraClippingRange();
   const auto [fast_first, fast_frame] = timeFrames(*window, *renderer, frames);
   renderer->RemoveAllViewProps();
@@ -165,8 +169,7 @@ int main(int argc, char** argv) {
   glyph_actor->SetMapper(glyphs);
   glyph_actor->GetProperty()->SetColor(0.5, 0.7, 0.3);
   renderer->AddActor(glyph_actor);
-  fitCamera(*renderer->GetActiveCamera(), CameraPreset::Iso, bounds,
-            static_cast<double>(width) / height);
+  fitCamera(*renderer->GetActiveCamera(), preset, bounds, static_cast<double>(width) / height);
   renderer->ResetCameraClippingRange();
   const auto [glyph_first, glyph_frame] = timeFrames(*window, *renderer, std::max(1, frames / 2));
 
@@ -174,13 +177,15 @@ int main(int argc, char** argv) {
       "{\"scene\": \"%s\", \"cells\": %zu, \"p\": \"%s\", \"faces\": %zu, \"quads\": %zu, "
       "\"points\": %zu, "
       "\"blocks\": %zu, \"width\": %d, "
-      "\"height\": %d, \"multisamples\": %d, \"renderer\": \"%s\", \"fast_build_ms\": %.1f, "
+      "\"height\": %d, \"camera\": \"%s\", \"multisamples\": %d, \"renderer\": \"%s\", "
+      "\"fast_build_ms\": %.1f, "
       "\"fast_actor_ms\": %.1f, "
       "\"fast_first_frame_ms\": %.1f, \"fast_frame_ms\": %.1f, \"glyph_first_frame_ms\": %.1f, "
       "\"glyph_frame_ms\": %.1f, \"speedup\": %.1f}\n",
       map_path.empty() ? (walls ? "walls" : "terrain") : map_path.c_str(), stats.cells,
       random_p ? "random" : "patches", stats.faces, stats.quads, stats.points, stats.blocks, width,
-      height, multisamples, offscreenRendererName().c_str(), median(builds), actor_ms, fast_first,
-      fast_frame, glyph_first, glyph_frame, fast_frame > 0 ? glyph_frame / fast_frame : 0.0);
+      height, cameraPresetName(preset), multisamples, offscreenRendererName().c_str(),
+      median(builds), actor_ms, fast_first, fast_frame, glyph_first, glyph_frame,
+      fast_frame > 0 ? glyph_frame / fast_frame : 0.0);
   return 0;
 }

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <vector>
 
+#include "pvgrid/scene/vtk/LevelOfDetail.h"
 #include "pvgrid/widgets/SceneView.h"
 
 namespace pvgrid::widgets {
@@ -94,6 +95,9 @@ Eigen::Vector3d viewRayAt(SceneView& view, const QPoint& view_pixel) {
 std::optional<SurfaceHit> pickFace(SceneView& view, const QPoint& view_pixel,
                                    const std::function<bool(const SurfaceHit&)>& accept) {
   vtkRenderer* renderer = view.renderer();
+  // A click arrives before the end of the drag it ends: pick the full meshes, never the coarse
+  // ones a moving camera shows.
+  selectCoarseDetail(*renderer, false);
   const Eigen::Vector2d d = displayPointOf(view, view_pixel);
   vtkNew<vtkCellPicker> picker;
   picker->SetTolerance(1e-4);

@@ -15,14 +15,10 @@ namespace pvgrid {
 class FaceDirectionActor : public vtkOpenGLActor {
  public:
   static FaceDirectionActor* New();
-  // clang-format off
   vtkTypeMacro(FaceDirectionActor, vtkOpenGLActor)
-      // clang-format on
 
-      /// The face direction (0..5: -x, +x, -y, +y, -z, +z) of the meshes it draws.
-      void setDirection(int direction) {
-    direction_ = direction;
-  }
+  /// The face direction (0..5: -x, +x, -y, +y, -z, +z) of the meshes it draws.
+  void setDirection(int direction) { direction_ = direction; }
   int direction() const { return direction_; }
   /// The side (0..5) through which alone its faces can be seen (VoxelFaceGroup::opening), or
   /// -1: with a side, the actor is also skipped while the camera is not beyond that side.

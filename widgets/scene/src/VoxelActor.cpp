@@ -208,6 +208,10 @@ LayerProps buildVoxelActors(const VoxelLayer& layer, VoxelMeshStats* stats) {
     faceActors(buildUnknownFaceMeshes(grid, hull_selection), nullptr, {0.6, 0.6, 0.6},
                layer.context_opacity, hulls);
   }
+  // The hulls are context, never what a click picks (the cell pick looks through them anyway,
+  // and 12 actors of them would use up its budget of skipped props).
+  for (const auto& hull : hulls.props)
+    hull->PickableOff();
   out.props.insert(out.props.end(), hulls.props.begin(), hulls.props.end());
   return out;
 }

@@ -357,7 +357,12 @@ class GrowingArray {
   /// Hands the values to `array` (which frees them), leaving this empty.
   template <class Array>
   void moveInto(Array* array) {
-    reserve(std::max<std::size_t>(size_, 1));  // never a null pointer
+    // Give back the unused reserve (shrinking realloc keeps the values); never a null pointer.
+    if (auto* fitted =
+            static_cast<T*>(std::realloc(data_, std::max<std::size_t>(size_, 1) * sizeof(T)))) {
+      data_ = fitted;
+      capacity_ = std::max<std::size_t>(size_, 1);
+    }
     array->SetArray(data_, static_cast<vtkIdType>(size_), 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
     data_ = nullptr;
     size_ = capacity_ = 0;

@@ -26,7 +26,7 @@ class GlewFilterOutputWindow : public vtkOutputWindow {
   static GlewFilterOutputWindow* New();
   vtkTypeMacro(GlewFilterOutputWindow, vtkOutputWindow)
 
-      void DisplayErrorText(const char* text) override {
+  void DisplayErrorText(const char* text) override {
     if (text && std::strstr(text, kGlewMessage))
       return;
     this->Superclass::DisplayErrorText(text);

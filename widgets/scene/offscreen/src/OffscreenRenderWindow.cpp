@@ -38,8 +38,8 @@ class OsMesaRenderWindow : public vtkGenericOpenGLRenderWindow {
   static OsMesaRenderWindow* New();
   vtkTypeMacro(OsMesaRenderWindow, vtkGenericOpenGLRenderWindow)
 
-      /// Creates the context; false when OSMesa refuses every profile we ask for.
-      bool createContext() {
+  /// Creates the context; false when OSMesa refuses every profile we ask for.
+  bool createContext() {
     // VTK 9.1 needs OpenGL 3.2: ask for a 3.2 core profile first, then compatibility.
     for (const int profile : {OSMESA_CORE_PROFILE, OSMESA_COMPAT_PROFILE}) {
       const int attributes[] = {OSMESA_FORMAT,

@@ -2,8 +2,9 @@
 /// \file FaceCulling.h
 /// Skipping a whole face direction of a voxel mesh that the camera sees from behind. Back faces
 /// are culled by OpenGL anyway, but software OpenGL still transforms, assembles and culls every
-/// one of them on the drawing thread; a view with its camera outside the map sees at most three
-/// of the six directions, so not drawing the other three saves about a quarter of the frame.
+/// one of them on the drawing thread; with the eye beyond the map's bounds on all three axes
+/// three of the six directions face away, and not drawing them saves about a quarter of a frame.
+/// The eye is the camera's position: a mono camera without model or user-view transforms.
 
 class vtkCamera;
 

@@ -13,12 +13,12 @@ namespace pvgrid {
 
 /// The selected cells' exposed faces (merged per block; an opaque layer's rectangles may span
 /// positions inside the solid) coloured by p through a lookup table over [range.min, range.max]
-/// (scalar bar "p"), plus the optional free / unknown hulls: one actor per face direction
-/// (buildVoxelFaceMeshes), skipped while the camera sees that direction from behind
-/// (FaceCulling.h). The faces are unlit: cell array "colors" = table colour x a fixed shade per
-/// direction (+z 1, +x 0.86, -x 0.78, -y 0.72, +y 0.66, -z 0.55), drawn from the point array
-/// "colors" (the same at each vertex of a quad), back faces culled. items = selected cells.
-/// Throws InvalidArgument when the layer has no grid.
+/// (scalar bar "p"), plus the optional free / unknown hulls (not pickable): one actor per face
+/// group of buildVoxelFaceMeshes (direction, and opening for faces into pockets), skipped while
+/// the camera cannot see its faces (FaceCulling.h). The faces are unlit: cell array "colors" =
+/// table colour x a fixed shade per direction (+z 1, +x 0.86, -x 0.78, -y 0.72, +y 0.66, -z 0.55),
+/// drawn from the point array "colors" (the same at each vertex of a quad), back faces culled.
+/// items = selected cells. Throws InvalidArgument when the layer has no grid.
 LayerProps buildVoxelActors(const VoxelLayer& layer, VoxelMeshStats* stats = nullptr);
 
 /// Arrows (vtkGlyph3DMapper of an arrow source) at the samples, along their vectors, length and

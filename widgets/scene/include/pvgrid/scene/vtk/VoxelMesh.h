@@ -32,11 +32,13 @@ struct VoxelSelection {
   /// meshing): far fewer quads for the same picture, but T-junctions between rectangles. Off:
   /// one quad per exposed cell face (watertight, what exports want).
   bool merge = false;
-  /// With `merge`: let a rectangle also span face positions that lie inside the selection (the
-  /// cell in front of the position is selected), so that faces around a cell standing out of a
-  /// plane, or beside a wall, join. Those parts are hidden by the selection's own faces, so an
-  /// opaque view shows the same picture with fewer quads; the mesh is then no longer a surface
-  /// (faces overlap the solid), so it is for opaque drawing only, never for exports.
+  /// With `merge`: let a rectangle also span face positions whose cell in front is selected, so
+  /// that faces around a cell standing out of a plane, or beside a wall, join. Where the face's
+  /// own cell is selected too, the part lies between two selected cells; where it is not (the
+  /// floor under a cell lifted by one), it lies on the front cell's exposed face, facing into
+  /// that cell. Either way an opaque view that culls back faces (every voxel actor does) shows
+  /// the same picture with fewer quads; the mesh is then no longer a closed surface, so it is
+  /// for such drawing only, never for exports.
   bool merge_through_solid = false;
   /// For buildVoxelFaceMeshes: put the faces whose empty front cell is open on one side only (a
   /// pocket, seen only through that side; a closed cell counts as open in the face's direction)
