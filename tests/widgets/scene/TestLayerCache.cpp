@@ -1,6 +1,7 @@
 #include <QtTest>
 
 #include <memory>
+#include <vector>
 
 #include <vtkActor.h>
 #include <vtkProp.h>
@@ -109,6 +110,41 @@ class TestLayerCache : public QObject {
     QCOMPARE(cache.misses(), misses);
     cache.voxels(b);
     QCOMPARE(cache.misses(), misses + 1);
+  }
+
+  void voxelLayersBeyondTheByteBudgetAreEvicted() {
+    VoxelMeshStats one_cell;
+    one_cell.points = 24;  // 6 quads of 4 vertices
+    one_cell.quads = 6;
+    const std::size_t bytes = voxelLayerBytes(one_cell);
+    QCOMPARE(bytes, std::size_t(24 * 31 + 6 * 52));
+    // Room for the three single cells (one mesh each) but not for a fourth.
+    LayerCache cache(16, 3 * bytes);
+    std::vector<VoxelLayer> layers(4);
+    for (int i = 0; i < 4; ++i) {
+      auto grid = std::make_shared<VoxelGrid>();
+      grid->setLogOdds({10 * i, 0, 0}, 2.0f);
+      layers[static_cast<std::size_t>(i)].grid = grid;
+    }
+    VoxelMeshStats stats;
+    cache.voxels(layers[0], &stats);
+    QCOMPARE(voxelLayerBytes(stats), bytes);
+    cache.voxels(layers[1]);
+    cache.voxels(layers[2]);
+    QCOMPARE(cache.size(), std::size_t(3));
+    QCOMPARE(cache.voxelBytes(), 3 * bytes);
+    cache.voxels(layers[3]);  // evicts layers[0], the least recently used
+    QCOMPARE(cache.size(), std::size_t(3));
+    const std::size_t misses = cache.misses();
+    cache.voxels(layers[1]);
+    QCOMPARE(cache.misses(), misses);
+    cache.voxels(layers[0]);
+    QCOMPARE(cache.misses(), misses + 1);
+    // A layer larger than the whole budget is still kept (alone).
+    LayerCache small(16, 1);
+    small.voxels(layers[0]);
+    small.voxels(layers[1]);
+    QCOMPARE(small.size(), std::size_t(1));
   }
 };
 

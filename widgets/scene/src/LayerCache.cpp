@@ -46,8 +46,21 @@ struct LayerCache::Entries {
   std::list<CloudEntry> clouds;
 };
 
-LayerCache::LayerCache(std::size_t capacity)
-    : entries_(std::make_unique<Entries>()), capacity_(capacity) {}
+std::size_t voxelLayerBytes(const VoxelMeshStats& stats) {
+  return stats.points * (12 + 3 + 16) + stats.quads * (16 + 4 + 8 + 24);
+}
+
+LayerCache::LayerCache(std::size_t capacity, std::size_t max_voxel_bytes)
+    : entries_(std::make_unique<Entries>()),
+      capacity_(capacity),
+      max_voxel_bytes_(max_voxel_bytes) {}
+
+std::size_t LayerCache::voxelBytes() const {
+  std::size_t bytes = 0;
+  for (const VoxelEntry& entry : entries_->voxels)
+    bytes += voxelLayerBytes(entry.stats);
+  return bytes;
+}
 
 LayerCache::~LayerCache() = default;
 
@@ -79,6 +92,8 @@ LayerProps LayerCache::voxels(const VoxelLayer& layer, VoxelMeshStats* stats) {
   list.push_front(std::move(entry));
   const LayerProps built = list.front().props;
   while (list.size() > std::max<std::size_t>(1, capacity_))
+    list.pop_back();
+  while (list.size() > 1 && voxelBytes() > max_voxel_bytes_)
     list.pop_back();
   return built;
 }

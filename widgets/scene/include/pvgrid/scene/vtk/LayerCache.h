@@ -16,11 +16,20 @@
 
 namespace pvgrid {
 
+/// About how many bytes the built meshes of a voxel layer with these counts hold, VTK's copy for
+/// OpenGL included: per point 12 (coordinates) + 3 (colour) + 16 (vertex buffer), per quad
+/// 16 (connectivity) + 4 (offset) + 8 (p, direction, colour) + 24 (six triangle indices).
+std::size_t voxelLayerBytes(const VoxelMeshStats& stats);
+
 /// A least-recently-used cache of built layers.
 class LayerCache {
  public:
-  /// A cache of at most `capacity` cloud layers and as many voxel layers (at least one each).
-  explicit LayerCache(std::size_t capacity = 16);
+  /// A cache of at most `capacity` cloud layers and as many voxel layers (at least one each),
+  /// whose voxel layers together hold at most about `max_voxel_bytes` (voxelLayerBytes; the
+  /// newest layer is kept whatever its size). The default 1.5 GiB holds 16 layers of up to about
+  /// 3 M quads (a 5 cm map of a large building), six of the 1 cm sample room.
+  explicit LayerCache(std::size_t capacity = 16, std::size_t max_voxel_bytes = kDefaultVoxelBytes);
+  static constexpr std::size_t kDefaultVoxelBytes = std::size_t(3) << 29;
   ~LayerCache();
   LayerCache(const LayerCache&) = delete;
   LayerCache& operator=(const LayerCache&) = delete;
@@ -36,6 +45,8 @@ class LayerCache {
   std::size_t misses() const { return misses_; }
   /// Layers held now.
   std::size_t size() const;
+  /// voxelLayerBytes of the voxel layers held now.
+  std::size_t voxelBytes() const;
   /// Drops every entry.
   void clear();
 
@@ -43,6 +54,7 @@ class LayerCache {
   struct Entries;
   std::unique_ptr<Entries> entries_;
   std::size_t capacity_;
+  std::size_t max_voxel_bytes_;
   std::size_t hits_ = 0;
   std::size_t misses_ = 0;
 };
