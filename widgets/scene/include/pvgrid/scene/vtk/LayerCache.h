@@ -26,10 +26,11 @@ class LayerCache {
  public:
   /// A cache of at most `capacity` cloud layers and as many voxel layers (at least one each),
   /// whose voxel layers together hold at most about `max_voxel_bytes` (voxelLayerBytes; the
-  /// newest layer is kept whatever its size). The default 1.5 GiB holds 16 layers of up to about
-  /// 3 M quads (a 5 cm map of a large building), six of the 1 cm sample room.
+  /// newest layer is kept whatever its size). The default 3 GiB holds 16 layers of up to about
+  /// 1.1 M quads (the 5 cm sample room has 0.07 M), four of the 1 cm sample room (3.7 M quads,
+  /// about 650 MB each).
   explicit LayerCache(std::size_t capacity = 16, std::size_t max_voxel_bytes = kDefaultVoxelBytes);
-  static constexpr std::size_t kDefaultVoxelBytes = std::size_t(3) << 29;
+  static constexpr std::size_t kDefaultVoxelBytes = std::size_t(3) << 30;
   ~LayerCache();
   LayerCache(const LayerCache&) = delete;
   LayerCache& operator=(const LayerCache&) = delete;
