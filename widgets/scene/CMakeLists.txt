@@ -6,6 +6,7 @@
 add_library(pvgrid_scene STATIC
   src/AnalysisLayers.cpp
   src/ArrowActor.cpp
+  src/BlockFaces.cpp
   src/Camera.cpp
   src/CloudActor.cpp
   src/ColorMap.cpp
