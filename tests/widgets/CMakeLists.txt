@@ -7,6 +7,10 @@ set_property(TEST test_widgets_scene APPEND PROPERTY ENVIRONMENT "DISPLAY=")
 pvgrid_add_qtest(NAME test_widgets_scene_voxels SOURCES scene/TestVoxelScene.cpp
                  LIBS pvgrid::offscreen pvgrid::scene LABELS render)
 set_property(TEST test_widgets_scene_voxels APPEND PROPERTY ENVIRONMENT "DISPLAY=")
+# The opaque voxel layer's face groups and the actors that skip what the camera cannot see.
+pvgrid_add_qtest(NAME test_widgets_scene_face_groups SOURCES scene/TestFaceGroups.cpp
+                 LIBS pvgrid::offscreen pvgrid::scene LABELS render)
+set_property(TEST test_widgets_scene_face_groups APPEND PROPERTY ENVIRONMENT "DISPLAY=")
 # The layer cache of the views (LayerCache.h): building only, nothing is rendered.
 pvgrid_add_qtest(NAME test_widgets_scene_cache SOURCES scene/TestLayerCache.cpp
                  LIBS pvgrid::scene)
