@@ -60,6 +60,7 @@ add_library(pvgrid_core
   src/map/RayCast.cpp
   src/map/RelaxedIntegrator.cpp
   src/map/VoxelGrid.cpp
+  src/map/ZeroedPages.cpp
   src/analysis/Ceiling.cpp
   src/analysis/DenseVolume.cpp
   src/analysis/Gradient.cpp

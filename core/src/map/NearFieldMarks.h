@@ -2,14 +2,16 @@
 /// \file NearFieldMarks.h
 /// A dense miss bitmap of the cube of cells around the sensor, where most ray steps of a sweep
 /// happen (neighbouring beams cross the same cells there). Marking a cell is pure arithmetic (no
-/// hash lookup, no dependent loads), so the DDA loop stays call-free. The bitmap is block-major:
-/// the 512 bits of one 8^3 block are one 64-byte cache line. Cells outside the cube go to the
-/// hashed SweepMarks. Private to the map code.
+/// hash lookup, no dependent loads), so the DDA loop stays call-free. The bit of the cell at
+/// (x, y, z) relative to the cube's corner is x | y << 9 | z << 18: each axis takes 9 bits, of
+/// which the cube uses 8, so a DDA that carries its key packed the same way (BatchTrace.cpp) finds
+/// the bit with one shift and sees a step out of the cube in the ninth bit. The unused half of
+/// each row is never touched. Cells outside the cube go to the hashed SweepMarks. Private to the
+/// map code.
 
 #include <cstdint>
-#include <vector>
-
 #include "SweepMarks.h"
+#include "ZeroedPages.h"
 
 namespace pvgrid::detail {
 
@@ -21,11 +23,22 @@ class NearFieldMarks {
   /// Cells per axis of the cube.
   static constexpr std::uint32_t kCells = kBlocks * kBlockEdge;
 
-  /// Words of the bitmap; word kWords is a scratch word that a branch-free marking loop may OR
-  /// into for lanes that mark nothing (never read).
-  static constexpr std::uint32_t kWords = std::uint32_t(kBlocks) * kBlocks * kBlocks * kMaskWords;
+  /// Bits per axis in a cell's bit number (the cube uses the low 8).
+  static constexpr int kAxisBits = 9;
+  /// Words per row of cells along x (512 bits, the first 256 used).
+  static constexpr std::uint32_t kRowWords = (1u << kAxisBits) / 64;
+  /// Words of the bitmap.
+  static constexpr std::uint32_t kWords = 1u << (3 * kAxisBits - 6);
+  /// A scratch word that a branch-free marking loop may OR into for lanes that mark nothing:
+  /// in the unused half of the first row, so never read.
+  static constexpr std::uint32_t kScratchWord = kRowWords / 2;
 
-  NearFieldMarks() : words_(std::size_t(kWords) + 1, 0) {}
+  /// The bit number of the cell (ux, uy, uz) relative to the cube's corner, each below kCells.
+  static std::uint32_t bitOf(std::uint32_t ux, std::uint32_t uy, std::uint32_t uz) {
+    return ux | (uy << kAxisBits) | (uz << (2 * kAxisBits));
+  }
+
+  NearFieldMarks() : words_(kWords) {}
 
   /// Centres the (empty) cube on cell `center`, block-aligned.
   void center(const VoxelKey& center) {
@@ -42,10 +55,8 @@ class NearFieldMarks {
     const std::uint32_t uz = static_cast<std::uint32_t>(key.z - base_cell_.z);
     if ((ux | uy | uz) >= kCells)
       return false;
-    const std::uint32_t line =
-        ((uz >> kBlockShift) * kBlocks + (uy >> kBlockShift)) * kBlocks + (ux >> kBlockShift);
-    const std::uint32_t bit = (ux & 7u) | ((uy & 7u) << 3) | ((uz & 7u) << 6);
-    words_[line * kMaskWords + (bit >> 6)] |= std::uint64_t(1) << (bit & 63);
+    const std::uint32_t bit = bitOf(ux, uy, uz);
+    words_.data()[bit >> 6] |= std::uint64_t(1) << (bit & 63);
     return true;
   }
 
@@ -63,32 +74,58 @@ class NearFieldMarks {
       const std::uint32_t uz = static_cast<std::uint32_t>(key.z - base_cell.z);
       if ((ux | uy | uz) >= kCells)
         return false;
-      const std::uint32_t line =
-          ((uz >> kBlockShift) * kBlocks + (uy >> kBlockShift)) * kBlocks + (ux >> kBlockShift);
-      const std::uint32_t bit = (ux & 7u) | ((uy & 7u) << 3) | ((uz & 7u) << 6);
-      words[line * kMaskWords + (bit >> 6)] |= std::uint64_t(1) << (bit & 63);
+      const std::uint32_t bit = bitOf(ux, uy, uz);
+      words[bit >> 6] |= std::uint64_t(1) << (bit & 63);
       return true;
     }
   };
   /// The current placement as a Cursor (valid until center() is called again).
   Cursor cursor() { return {base_cell_, words_.data()}; }
 
-  /// ORs every non-empty block of the cube into `marks` and empties the cube.
+  /// ORs every non-empty block of the cube into `marks` and empties the cube: per row of
+  /// blocks, the union of its 64 cell rows tells which blocks hold marks; their bytes are then
+  /// gathered into the blocks' masks (bit (x & 7) | (y & 7) << 3 | (z & 7) << 6).
   void flushInto(SweepMarks& marks) {
-    for (std::uint32_t line = 0; line < std::uint32_t(kBlocks) * kBlocks * kBlocks; ++line) {
-      std::uint64_t* w = &words_[std::size_t(line) * kMaskWords];
-      std::uint64_t any = 0;
-      for (int i = 0; i < kMaskWords; ++i)
-        any |= w[i];
-      if (any == 0)
-        continue;
-      const BlockKey block{base_.x + std::int32_t(line % kBlocks),
-                           base_.y + std::int32_t((line / kBlocks) % kBlocks),
-                           base_.z + std::int32_t(line / (kBlocks * kBlocks))};
-      std::uint64_t* miss = marks.at(block).miss.words;
-      for (int i = 0; i < kMaskWords; ++i) {
-        miss[i] |= w[i];
-        w[i] = 0;
+    constexpr std::uint32_t kUsedWords = kCells / 64;
+    for (std::int32_t bz = 0; bz < kBlocks; ++bz) {
+      for (std::int32_t by = 0; by < kBlocks; ++by) {
+        std::uint64_t* rows[kBlockEdge][kBlockEdge];
+        std::uint64_t any[kUsedWords] = {};
+        for (int z = 0; z < kBlockEdge; ++z) {
+          for (int y = 0; y < kBlockEdge; ++y) {
+            std::uint64_t* row = &words_.data()[bitOf(0, std::uint32_t(by * kBlockEdge + y),
+                                                      std::uint32_t(bz * kBlockEdge + z)) >>
+                                                6];
+            rows[z][y] = row;
+            for (std::uint32_t w = 0; w < kUsedWords; ++w)
+              any[w] |= row[w];
+          }
+        }
+        std::uint64_t all = 0;
+        for (std::uint32_t w = 0; w < kUsedWords; ++w)
+          all |= any[w];
+        if (all == 0)
+          continue;
+        for (std::uint32_t w = 0; w < kUsedWords; ++w) {
+          for (std::uint64_t bytes = any[w]; bytes != 0;) {
+            const int byte = __builtin_ctzll(bytes) >> 3;
+            bytes &= ~(std::uint64_t(0xff) << (8 * byte));
+            const std::int32_t bx = std::int32_t(w * 8 + byte);
+            std::uint64_t* miss = marks.at({base_.x + bx, base_.y + by, base_.z + bz}).miss.words;
+            for (int z = 0; z < kBlockEdge; ++z) {
+              std::uint64_t word = 0;
+              for (int y = 0; y < kBlockEdge; ++y)
+                word |= ((rows[z][y][w] >> (8 * byte)) & 0xff) << (8 * y);
+              miss[z] |= word;
+            }
+          }
+        }
+        for (int z = 0; z < kBlockEdge; ++z) {
+          for (int y = 0; y < kBlockEdge; ++y) {
+            for (std::uint32_t w = 0; w < kUsedWords; ++w)
+              rows[z][y][w] = 0;
+          }
+        }
       }
     }
   }
@@ -96,7 +133,7 @@ class NearFieldMarks {
  private:
   BlockKey base_;
   VoxelKey base_cell_;
-  std::vector<std::uint64_t> words_;
+  ZeroedPages words_;
 };
 
 }  // namespace pvgrid::detail

@@ -25,6 +25,18 @@ Cloud beams(const Eigen::Vector3f& origin, std::initializer_list<Eigen::Vector3f
   return c;
 }
 
+/// OctoMap's cut of a ray at `length` (float direction, normalised by its double norm).
+Eigen::Vector3f octomapCut(const Eigen::Vector3f& from, const Eigen::Vector3f& to, double length) {
+  Eigen::Vector3f dir = to - from;
+  const float sq = dir.x() * dir.x() + dir.y() * dir.y() + dir.z() * dir.z();
+  const float n = static_cast<float>(std::sqrt(static_cast<double>(sq)));
+  dir.x() /= n;
+  dir.y() /= n;
+  dir.z() /= n;
+  const float l = static_cast<float>(length);
+  return Eigen::Vector3f(from.x() + dir.x() * l, from.y() + dir.y() * l, from.z() + dir.z() * l);
+}
+
 OccupancyOptions at(double resolution) {
   OccupancyOptions o;
   o.resolution = resolution;
@@ -231,6 +243,92 @@ class TestOccupancy : public QObject {
       }
     }
   }
+  void raysAcrossTheNearFieldCubeMatchOctomapRayKeys() {
+    // One sweep whose beams start at three origins: the first (which places the near-field
+    // cube of 256 cells, +-6.4 m at 5 cm, around itself), one near the cube's corner and one
+    // outside the cube. Rays end in the last cell inside the cube or the first outside it,
+    // along the axes both ways, at its corners, and in random directions across its faces; the
+    // casting hands a ray on when it leaves the cube and starts a ray outside it apart. The
+    // grid must hold exactly the union of OctoMap's ray keys as free and the end cells as
+    // occupied (one update per cell per sweep, a hit winning).
+    const Eigen::Vector3f inner(0.012f, 0.013f, 0.011f);
+    const Eigen::Vector3f corner(6.38f, -6.37f, 6.36f);
+    const Eigen::Vector3f outer(8.03f, 0.52f, 0.31f);
+    Cloud c;
+    for (int axis = 0; axis < 3; ++axis) {
+      for (const float sign : {1.0f, -1.0f}) {
+        for (const float r : {6.37f, 6.42f, 6.47f, 9.0f}) {
+          Eigen::Vector3f p = inner + Eigen::Vector3f(0.003f, -0.002f, 0.004f);
+          p[axis] = sign * r;
+          c.add(p, inner, BeamKind::Hit);
+        }
+      }
+    }
+    for (const float x : {6.42f, -6.42f}) {
+      for (const float y : {6.41f, -6.44f}) {
+        for (const float z : {6.43f, -6.41f})
+          c.add(Eigen::Vector3f(x, y, z), inner, BeamKind::Hit);
+      }
+    }
+    std::mt19937 rng(20261218);
+    std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+    std::uniform_real_distribution<float> near_face(6.1f, 6.8f);
+    std::uniform_real_distribution<float> across(0.5f, 12.0f);
+    const auto randomBeams = [&](const Eigen::Vector3f& origin, int count, bool to_face) {
+      for (int i = 0; i < count; ++i) {
+        Eigen::Vector3f d(unit(rng), unit(rng), unit(rng));
+        if (d.norm() < 1e-3f)
+          continue;
+        d.normalize();
+        if (to_face) {
+          // Scaled so that the largest coordinate lands near a face of the cube.
+          const float m = d.cwiseAbs().maxCoeff();
+          c.add(origin + d * (near_face(rng) / m), origin, BeamKind::Hit);
+        } else {
+          c.add(origin + d * across(rng), origin, i % 5 == 0 ? BeamKind::NoReturn : BeamKind::Hit);
+        }
+      }
+    };
+    randomBeams(inner, 3000, true);
+    randomBeams(inner, 1000, false);
+    randomBeams(corner, 1500, false);
+    randomBeams(outer, 1500, false);
+
+    OccupancyOptions o = at(0.05);
+    o.no_return_free_length = 4.0;
+    octomap::OcTree tree(o.resolution);
+    octomap::KeySet free_keys;
+    octomap::KeySet hit_keys;
+    octomap::KeyRay ray;
+    std::size_t ray_keys = 0;
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      const Eigen::Vector3f& a = c.origins[i];
+      const Eigen::Vector3f b = c.kinds[i] == BeamKind::NoReturn
+                                    ? octomapCut(a, c.points[i], o.no_return_free_length)
+                                    : c.points[i];
+      const octomap::point3d from(a.x(), a.y(), a.z());
+      const octomap::point3d to(b.x(), b.y(), b.z());
+      QVERIFY(tree.computeRayKeys(from, to, ray));
+      ray_keys += ray.size();
+      free_keys.insert(ray.begin(), ray.end());
+      if (c.kinds[i] == BeamKind::Hit)
+        hit_keys.insert(tree.coordToKey(to));
+    }
+    for (const octomap::OcTreeKey& k : hit_keys)
+      free_keys.erase(k);
+    for (const int threads : {1, 2}) {
+      o.threads = threads;
+      VoxelGrid grid(o);
+      QCOMPARE(grid.integrate(c, 0).ray_steps, ray_keys);
+      const CellCounts counts = grid.counts();
+      QCOMPARE(counts.occupied, hit_keys.size());
+      QCOMPARE(counts.free, free_keys.size());
+      for (const octomap::OcTreeKey& k : hit_keys)
+        QCOMPARE(grid.state(test::fromOctomapKey(k)), CellState::Occupied);
+      for (const octomap::OcTreeKey& k : free_keys)
+        QCOMPARE(grid.state(test::fromOctomapKey(k)), CellState::Free);
+    }
+  }
   void rayStepsAndSkippedBeamsMatchEachBeamsRayKeys() {
     // Every kind of beam the casting treats apart: hits within and beyond max_range (cut there,
     // no hit), no-return beams (free up to no_return_free_length), and hits whose end lies
@@ -255,18 +353,6 @@ class TestOccupancy : public QObject {
         c.add(origin + d * range(rng), origin, i % 4 == 0 ? BeamKind::NoReturn : BeamKind::Hit);
       }
     }
-    // OctoMap's cut of a ray at `length` (float direction, normalised by its double norm).
-    const auto cut = [](const Eigen::Vector3f& from, const Eigen::Vector3f& to, double length) {
-      Eigen::Vector3f dir = to - from;
-      const float sq = dir.x() * dir.x() + dir.y() * dir.y() + dir.z() * dir.z();
-      const float n = static_cast<float>(std::sqrt(static_cast<double>(sq)));
-      dir.x() /= n;
-      dir.y() /= n;
-      dir.z() /= n;
-      const float l = static_cast<float>(length);
-      return Eigen::Vector3f(from.x() + dir.x() * l, from.y() + dir.y() * l,
-                             from.z() + dir.z() * l);
-    };
     for (const double max_range : {8.0, -1.0}) {
       OccupancyOptions o = at(0.05);
       o.max_range = max_range;
@@ -281,9 +367,9 @@ class TestOccupancy : public QObject {
         const double r = std::sqrt(static_cast<double>(sq));
         Eigen::Vector3f end = p;
         if (c.kinds[i] == BeamKind::NoReturn)
-          end = cut(origin, p, o.no_return_free_length);
+          end = octomapCut(origin, p, o.no_return_free_length);
         else if (max_range > 0.0 && r > max_range)
-          end = cut(origin, p, max_range);
+          end = octomapCut(origin, p, max_range);
         if (computeRayKeys(origin, end, o.resolution, keys))
           expected_steps += keys.size();
         else
