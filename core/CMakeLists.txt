@@ -48,6 +48,8 @@ add_library(pvgrid_core
   src/sweep/Sweep.cpp
   src/sweep/SweepConversion.cpp
   src/map/BatchTrace.cpp
+  src/map/LaneFeeder.cpp
+  src/map/NearTrace.cpp
   src/map/Block.cpp
   src/map/CellHistory.cpp
   src/map/Coarsen.cpp

@@ -36,6 +36,12 @@ if(PVGRID_WITH_OCTOMAP)
   set_tests_properties(test_core_map_scalar_dda PROPERTIES
     ENVIRONMENT "${_map_env};PVGRID_SCALAR_DDA=1" LABELS "${_map_labels}"
     TIMEOUT ${PVGRID_TEST_TIMEOUT})
+  # And with the four-lane near pass that CPUs with AVX2 but without AVX-512 run (the default
+  # run takes the eight-lane one where the CPU has AVX-512).
+  add_test(NAME test_core_map_avx2_dda COMMAND test_core_map)
+  set_tests_properties(test_core_map_avx2_dda PROPERTIES
+    ENVIRONMENT "${_map_env};PVGRID_DDA_AVX2=1" LABELS "${_map_labels}"
+    TIMEOUT ${PVGRID_TEST_TIMEOUT})
 endif()
 # The registration session (sample data and the 3DTK scans) and its benchmark (not a test).
 pvgrid_add_qtest(NAME test_core_session SOURCES registration/TestRegistrationSession.cpp registration/TestSessionRealScans.cpp registration/SessionTestMain.cpp LIBS pvgrid::core)

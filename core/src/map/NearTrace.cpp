@@ -1,0 +1,196 @@
+/// \file NearTrace.cpp
+/// The near pass of crisp rays: the lanes' DDA while a ray stays in the near-field cube, where
+/// most steps of a sweep happen, with each key packed into one 64-bit lane and mirrored
+/// (NearLanes): a step is one add, the end test one compare, the cube test one AND and the bit
+/// number one XOR. A ray that steps out of the cube is handed on (LaneFeeder::handOn) to the
+/// general loop, traceInLanesAvx2, which marks the far cells. Four lanes in AVX2 registers, or
+/// eight in AVX-512 registers with the axis choice in mask registers.
+
+#include "LaneFeeder.h"
+
+#if PVGRID_LANES
+
+namespace pvgrid::detail {
+
+/// The near pass: the lanes' loop for crisp rays while they stay in the near-field cube, with
+/// the keys packed and mirrored (NearLanes), so a step is one add, the end test one compare,
+/// the cube test one AND and the bit number one XOR. A ray that steps out of the cube is handed
+/// on (LaneFeeder::handOn) to traceInLanesAvx2, which marks the far cells.
+__attribute__((target("avx2"))) void traceNearInLanesAvx2(LaneFeeder& feeder) {
+  alignas(64) NearLanes<kLanes> lanes = {};
+  feeder.useLanes(kLanes);
+  for (int l = 0; l < kLanes; ++l)
+    feeder.refillNear(lanes, l);
+  // Cells visited, summed per lane over all its rays (less the hand-ons that found the end).
+  __m256i visited = _mm256_setzero_si256();
+  std::size_t not_visited = 0;
+
+  std::uint64_t* const words = feeder.words();
+  const __m256i one = _mm256_set1_epi64x(1);
+  const __m256d step_x = _mm256_castsi256_pd(one);
+  const __m256d step_y = _mm256_castsi256_pd(_mm256_set1_epi64x(std::int64_t(1) << kAxisBits));
+  const __m256d step_z =
+      _mm256_castsi256_pd(_mm256_set1_epi64x(std::int64_t(1) << (2 * kAxisBits)));
+  const __m256i guards = _mm256_set1_epi64x(kFieldGuards);
+  const __m256i zero = _mm256_setzero_si256();
+  const __m256i low6 = _mm256_set1_epi64x(63);
+  const __m256i scratch = _mm256_set1_epi64x(NearFieldMarks::kScratchWord);
+  alignas(32) std::int64_t word_index[kLanes];
+  alignas(32) std::int64_t bits[kLanes];
+  alignas(32) std::int64_t left[kLanes];
+
+  for (;;) {
+    __m256d tx = _mm256_load_pd(lanes.tx);
+    __m256d ty = _mm256_load_pd(lanes.ty);
+    __m256d tz = _mm256_load_pd(lanes.tz);
+    const __m256d dx = _mm256_load_pd(lanes.dx);
+    const __m256d dy = _mm256_load_pd(lanes.dy);
+    const __m256d dz = _mm256_load_pd(lanes.dz);
+    const __m256d length = _mm256_load_pd(lanes.length);
+    __m256i key = _mm256_load_si256(reinterpret_cast<const __m256i*>(lanes.key));
+    const __m256i end = _mm256_load_si256(reinterpret_cast<const __m256i*>(lanes.end));
+    const __m256i mirror = _mm256_load_si256(reinterpret_cast<const __m256i*>(lanes.mirror));
+    const __m256i active = _mm256_load_si256(reinterpret_cast<const __m256i*>(lanes.active));
+    if (_mm256_movemask_pd(_mm256_castsi256_pd(active)) == 0)
+      break;
+    int ended = 0;
+    __m256i visit;
+    while (ended == 0) {
+      // OctoMap's axis choice, as in traceInLanesAvx2; the sums are formed before the choice
+      // is known, so the choice's latency is not followed by the add's.
+      const __m256d x_before_y = _mm256_cmp_pd(tx, ty, _CMP_LT_OQ);
+      const __m256d x_before_z = _mm256_cmp_pd(tx, tz, _CMP_LT_OQ);
+      const __m256d y_before_z = _mm256_cmp_pd(ty, tz, _CMP_LT_OQ);
+      const __m256d mx = _mm256_and_pd(x_before_y, x_before_z);
+      const __m256d my = _mm256_andnot_pd(x_before_y, y_before_z);
+      const __m256d mxy = _mm256_or_pd(mx, my);
+      tx = _mm256_blendv_pd(tx, _mm256_add_pd(tx, dx), mx);
+      ty = _mm256_blendv_pd(ty, _mm256_add_pd(ty, dy), my);
+      tz = _mm256_blendv_pd(_mm256_add_pd(tz, dz), tz, mxy);
+      key = _mm256_add_epi64(key, _mm256_castpd_si256(_mm256_blendv_pd(
+                                      _mm256_blendv_pd(step_z, step_y, my), step_x, mx)));
+
+      const __m256i done =
+          _mm256_or_si256(_mm256_castpd_si256(_mm256_cmp_pd(
+                              _mm256_min_pd(_mm256_min_pd(tx, ty), tz), length, _CMP_GT_OQ)),
+                          _mm256_cmpeq_epi64(key, end));
+      visit = _mm256_andnot_si256(done, active);
+      visited = _mm256_sub_epi64(visited, visit);
+      const __m256i inside = _mm256_cmpeq_epi64(_mm256_and_si256(key, guards), zero);
+      const __m256i mark = _mm256_and_si256(visit, inside);
+      const __m256i bit_number = _mm256_xor_si256(key, mirror);
+      _mm256_store_si256(reinterpret_cast<__m256i*>(word_index),
+                         _mm256_blendv_epi8(scratch, _mm256_srli_epi64(bit_number, 6), mark));
+      _mm256_store_si256(reinterpret_cast<__m256i*>(bits),
+                         _mm256_sllv_epi64(one, _mm256_and_si256(bit_number, low6)));
+      words[word_index[0]] |= static_cast<std::uint64_t>(bits[0]);
+      words[word_index[1]] |= static_cast<std::uint64_t>(bits[1]);
+      words[word_index[2]] |= static_cast<std::uint64_t>(bits[2]);
+      words[word_index[3]] |= static_cast<std::uint64_t>(bits[3]);
+      // A lane ends its ray at its end, and leaves the cube when it visits a cell outside.
+      ended = _mm256_movemask_pd(_mm256_castsi256_pd(_mm256_andnot_si256(mark, active)));
+    }
+    _mm256_store_pd(lanes.tx, tx);
+    _mm256_store_pd(lanes.ty, ty);
+    _mm256_store_pd(lanes.tz, tz);
+    _mm256_store_si256(reinterpret_cast<__m256i*>(lanes.key), key);
+    _mm256_store_si256(reinterpret_cast<__m256i*>(left), visit);
+    for (; ended != 0; ended &= ended - 1) {
+      const int l = __builtin_ctz(static_cast<unsigned>(ended));
+      if (left[l] != 0 && !feeder.handOn(lanes, l))
+        ++not_visited;
+      feeder.refillNear(lanes, l);
+    }
+  }
+  alignas(32) std::int64_t counts[kLanes];
+  _mm256_store_si256(reinterpret_cast<__m256i*>(counts), visited);
+  feeder.addSteps(std::size_t(counts[0] + counts[1] + counts[2] + counts[3]) - not_visited);
+}
+
+// GCC 12's AVX-512 headers start masked intrinsics from _mm512_undefined_*, which
+// -Wmaybe-uninitialized reports at every use.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+/// The near pass in the eight lanes of AVX-512 registers, as traceNearInLanesAvx2 with the
+/// axis choice and the lane states in mask registers: the chosen axis' t and key are masked
+/// adds, so an axis not stepped is left as it is, as in OctoMap's loop.
+__attribute__((target("avx512f,avx512dq"))) void traceNearInLanesAvx512(LaneFeeder& feeder) {
+  constexpr int kWide = kMaxLanes;
+  alignas(64) NearLanes<kWide> lanes = {};
+  feeder.useLanes(kWide);
+  for (int l = 0; l < kWide; ++l)
+    feeder.refillNear(lanes, l);
+  std::size_t visited = 0;
+
+  std::uint64_t* const words = feeder.words();
+  const __m512i one = _mm512_set1_epi64(1);
+  const __m512i step_y = _mm512_set1_epi64(std::int64_t(1) << kAxisBits);
+  const __m512i step_z = _mm512_set1_epi64(std::int64_t(1) << (2 * kAxisBits));
+  const __m512i guards = _mm512_set1_epi64(kFieldGuards);
+  const __m512i low6 = _mm512_set1_epi64(63);
+  const __m512i scratch = _mm512_set1_epi64(NearFieldMarks::kScratchWord);
+  alignas(64) std::int64_t word_index[kWide];
+  alignas(64) std::int64_t bits[kWide];
+
+  for (;;) {
+    __m512d tx = _mm512_load_pd(lanes.tx);
+    __m512d ty = _mm512_load_pd(lanes.ty);
+    __m512d tz = _mm512_load_pd(lanes.tz);
+    const __m512d dx = _mm512_load_pd(lanes.dx);
+    const __m512d dy = _mm512_load_pd(lanes.dy);
+    const __m512d dz = _mm512_load_pd(lanes.dz);
+    const __m512d length = _mm512_load_pd(lanes.length);
+    __m512i key = _mm512_load_si512(lanes.key);
+    const __m512i end = _mm512_load_si512(lanes.end);
+    const __m512i mirror = _mm512_load_si512(lanes.mirror);
+    const __mmask8 active =
+        _mm512_test_epi64_mask(_mm512_load_si512(lanes.active), _mm512_load_si512(lanes.active));
+    if (active == 0)
+      break;
+    __mmask8 ended = 0;
+    __mmask8 visit = 0;
+    while (ended == 0) {
+      const __mmask8 x_before_y = _mm512_cmp_pd_mask(tx, ty, _CMP_LT_OQ);
+      const __mmask8 x_before_z = _mm512_cmp_pd_mask(tx, tz, _CMP_LT_OQ);
+      const __mmask8 y_before_z = _mm512_cmp_pd_mask(ty, tz, _CMP_LT_OQ);
+      const __mmask8 mx = _kand_mask8(x_before_y, x_before_z);
+      const __mmask8 my = _kandn_mask8(x_before_y, y_before_z);
+      const __mmask8 mz = _knot_mask8(_kor_mask8(mx, my));
+      tx = _mm512_mask_add_pd(tx, mx, tx, dx);
+      ty = _mm512_mask_add_pd(ty, my, ty, dy);
+      tz = _mm512_mask_add_pd(tz, mz, tz, dz);
+      key = _mm512_add_epi64(
+          key, _mm512_mask_blend_epi64(mx, _mm512_mask_blend_epi64(my, step_z, step_y), one));
+
+      const __mmask8 done = _kor_mask8(
+          _mm512_cmp_pd_mask(_mm512_min_pd(_mm512_min_pd(tx, ty), tz), length, _CMP_GT_OQ),
+          _mm512_cmpeq_epi64_mask(key, end));
+      visit = _kandn_mask8(done, active);
+      visited += static_cast<std::size_t>(__builtin_popcount(_cvtmask8_u32(visit)));
+      const __mmask8 mark = _kand_mask8(visit, _mm512_testn_epi64_mask(key, guards));
+      const __m512i bit_number = _mm512_xor_si512(key, mirror);
+      _mm512_store_si512(word_index,
+                         _mm512_mask_blend_epi64(mark, scratch, _mm512_srli_epi64(bit_number, 6)));
+      _mm512_store_si512(bits, _mm512_sllv_epi64(one, _mm512_and_si512(bit_number, low6)));
+      for (int l = 0; l < kWide; ++l)
+        words[word_index[l]] |= static_cast<std::uint64_t>(bits[l]);
+      ended = _kandn_mask8(mark, active);
+    }
+    _mm512_store_pd(lanes.tx, tx);
+    _mm512_store_pd(lanes.ty, ty);
+    _mm512_store_pd(lanes.tz, tz);
+    _mm512_store_si512(lanes.key, key);
+    for (unsigned e = _cvtmask8_u32(ended); e != 0; e &= e - 1) {
+      const int l = __builtin_ctz(e);
+      if (((_cvtmask8_u32(visit) >> l) & 1u) != 0 && !feeder.handOn(lanes, l))
+        --visited;
+      feeder.refillNear(lanes, l);
+    }
+  }
+  feeder.addSteps(visited);
+}
+#pragma GCC diagnostic pop
+
+}  // namespace pvgrid::detail
+
+#endif  // PVGRID_LANES
