@@ -26,10 +26,9 @@ namespace pvgrid::detail {
 namespace {
 
 void traceOneByOne(const std::vector<TraceJob>& jobs, double resolution, double inv_resolution,
-                   NearFieldMarks& near, SweepMarks& marks, std::size_t& steps,
-                   std::size_t& skipped) {
-  // Kept per thread from chunk to chunk (traceAndMark grows it as a ray needs).
-  thread_local std::vector<VoxelKey> buffer(4096);
+                   NearFieldMarks& near, std::vector<VoxelKey>& buffer, SweepMarks& marks,
+                   std::size_t& steps, std::size_t& skipped) {
+  // (traceAndMark grows the buffer as a ray needs.)
   for (const TraceJob& job : jobs) {
     const long visited = traceAndMark(job.origin, job.end, resolution, inv_resolution, job.stop,
                                       buffer, near, marks);
@@ -209,12 +208,11 @@ bool nearPassUsesAvx512() {
 }  // namespace
 
 void traceAndMarkAll(const std::vector<TraceJob>& jobs, double resolution, double inv_resolution,
-                     NearFieldMarks& near, SweepMarks& marks, std::size_t& steps,
-                     std::size_t& skipped) {
+                     NearFieldMarks& near, LaneBuffers& lanes, SweepMarks& marks,
+                     std::size_t& steps, std::size_t& skipped) {
 #if PVGRID_LANES
   if (batchTraceUsesLanes()) {
-    thread_local LaneBuffers buffers;
-    LaneFeeder feeder(buffers, resolution, inv_resolution, near, marks, steps, skipped);
+    LaneFeeder feeder(lanes, resolution, inv_resolution, near, marks, steps, skipped);
     feeder.start(jobs);
     if (feeder.allCrisp()) {
       if (nearPassUsesAvx512())
@@ -227,7 +225,7 @@ void traceAndMarkAll(const std::vector<TraceJob>& jobs, double resolution, doubl
     return;
   }
 #endif
-  traceOneByOne(jobs, resolution, inv_resolution, near, marks, steps, skipped);
+  traceOneByOne(jobs, resolution, inv_resolution, near, lanes.far[0], marks, steps, skipped);
 }
 
 }  // namespace pvgrid::detail

@@ -25,9 +25,9 @@ namespace {
 /// Casts the beams of the chunks this thread takes from `queue` into `marks` (as
 /// castBeamChunks): a Hit beam marks its free cells and its end cell as hit.
 void castBeams(const Cloud& cloud, detail::ChunkQueue& queue, const OccupancyOptions& options,
-               double inv_resolution, detail::NearFieldMarks& near, detail::SweepMarks& marks,
-               std::size_t& steps, std::size_t& skipped) {
-  detail::castBeamChunks(cloud, queue, options, inv_resolution, near, marks, steps, skipped,
+               double inv_resolution, detail::NearFieldMarks& near, detail::LaneBuffers& lanes,
+               detail::SweepMarks& marks, std::size_t& steps, std::size_t& skipped) {
+  detail::castBeamChunks(cloud, queue, options, inv_resolution, near, lanes, marks, steps, skipped,
                          [&](const Eigen::Vector3f&, const Eigen::Vector3f& point) {
                            VoxelKey key;
                            if (detail::keyOfChecked(point, inv_resolution, key))
@@ -50,8 +50,8 @@ IntegrationStats VoxelGrid::integrateCrisp(const Cloud& cloud, int stop) {
   // times in ray length (near walls on one side, open space on the other).
   detail::ChunkQueue queue(cloud.size(), detail::kBeamChunk);
   detail::runParallel(threads, [&](int t) {
-    castBeams(cloud, queue, options_, inv_resolution_, scratch_->near[t], scratch_->marks[t],
-              steps[t], skipped[t]);
+    castBeams(cloud, queue, options_, inv_resolution_, scratch_->near[t], scratch_->lanes[t],
+              scratch_->marks[t], steps[t], skipped[t]);
   });
   for (int t = 0; t < threads; ++t) {
     stats.ray_steps += steps[t];
@@ -65,13 +65,10 @@ IntegrationStats VoxelGrid::integrateCrisp(const Cloud& cloud, int stop) {
   const float l_miss = l_miss_;
   const float l_min = l_min_;
   const float l_max = l_max_;
-  // Part t of the sweep's blocks is applied by thread t (one part when single-threaded).
+  // Thread t applies its share of the sweep's blocks (forEachAppliedBlock).
   detail::runParallel(threads, [&](int t) {
-    detail::SweepMarks& part = *parts[t];
-    std::vector<detail::MarkBlock>& marks = part.blocks();
     detail::CellArrayPool& pool = *pools_->pools[t];
-    for (std::size_t b = 0; b < marks.size(); ++b) {
-      detail::MarkBlock& mark = marks[b];
+    detail::forEachAppliedBlock(parts, t, threads, [&](detail::MarkBlock& mark) {
       BlockMask touched = mark.miss;
       touched.unite(mark.hit);
       const int hits = mark.hit.count();
@@ -87,7 +84,7 @@ IntegrationStats VoxelGrid::integrateCrisp(const Cloud& cloud, int stop) {
           return l_max;
         return l;
       });
-    }
+    });
   });
   for (int t = 0; t < threads; ++t) {
     stats.hit_cells += hit_cells[t];

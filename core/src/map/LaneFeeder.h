@@ -10,6 +10,7 @@
 #include <limits>
 #include <vector>
 
+#include "LaneRays.h"
 #include "RayMarks.h"
 
 #if defined(__x86_64__) && defined(__GNUC__)
@@ -23,11 +24,6 @@
 
 namespace pvgrid::detail {
 
-/// Lanes of the AVX2 loops.
-constexpr int kLanes = 4;
-/// Lanes of the widest loop (the near pass in AVX-512 registers).
-constexpr int kMaxLanes = 8;
-
 /// The rays in the lanes, spilled to memory when a lane changes ray. Keys are relative to the
 /// near-field cube's corner, so a key is its bitmap coordinate.
 struct Lanes {
@@ -38,23 +34,6 @@ struct Lanes {
   alignas(32) std::int64_t sx[kLanes], sy[kLanes], sz[kLanes];
   alignas(32) std::int64_t ex[kLanes], ey[kLanes], ez[kLanes];
   alignas(32) std::int64_t remaining[kLanes], active[kLanes];
-};
-
-/// A started ray waiting for a lane (DdaStart, keys relative to the cube).
-struct LaneRay {
-  double tx, ty, tz, dx, dy, dz, length, stop;
-  std::int64_t kx, ky, kz, sx, sy, sz, ex, ey, ez, remaining;
-  /// Most cells the ray visits (maxVisitedCells).
-  std::size_t bound;
-};
-
-/// The buffers of LaneFeeder, kept per thread from chunk to chunk (a chunk takes a few hundred
-/// microseconds; allocating them anew took several percent of that).
-struct LaneBuffers {
-  std::vector<LaneRay> rays;
-  /// The rays the near pass handed on (they left the cube, or started outside it).
-  std::vector<LaneRay> far_rays;
-  std::vector<VoxelKey> far[kLanes];
 };
 
 /// The rays in the lanes of the near pass (traceNearInLanesAvx2), spilled to memory when a lane

@@ -38,7 +38,14 @@ class NearFieldMarks {
     return ux | (uy << kAxisBits) | (uz << (2 * kAxisBits));
   }
 
-  NearFieldMarks() : words_(kWords) {}
+  NearFieldMarks() : words_(ZeroedPages::take(kWords)) {}
+  /// Gives the bitmap back for the next grid unless marks may be left in it.
+  ~NearFieldMarks() {
+    if (!dirty_)
+      ZeroedPages::giveBack(std::move(words_));
+  }
+  NearFieldMarks(NearFieldMarks&&) noexcept = default;
+  NearFieldMarks& operator=(NearFieldMarks&&) noexcept = default;
 
   /// Centres the (empty) cube on cell `center`, block-aligned.
   void center(const VoxelKey& center) {
@@ -50,6 +57,7 @@ class NearFieldMarks {
 
   /// Sets the miss bit of `key` when it lies in the cube; false (nothing done) otherwise.
   bool mark(const VoxelKey& key) {
+    dirty_ = true;
     const std::uint32_t ux = static_cast<std::uint32_t>(key.x - base_cell_.x);
     const std::uint32_t uy = static_cast<std::uint32_t>(key.y - base_cell_.y);
     const std::uint32_t uz = static_cast<std::uint32_t>(key.z - base_cell_.z);
@@ -80,7 +88,10 @@ class NearFieldMarks {
     }
   };
   /// The current placement as a Cursor (valid until center() is called again).
-  Cursor cursor() { return {base_cell_, words_.data()}; }
+  Cursor cursor() {
+    dirty_ = true;
+    return {base_cell_, words_.data()};
+  }
 
   /// ORs every non-empty block of the cube into `marks` and empties the cube: per row of
   /// blocks, the union of its 64 cell rows tells which blocks hold marks; their bytes are then
@@ -128,12 +139,15 @@ class NearFieldMarks {
         }
       }
     }
+    dirty_ = false;
   }
 
  private:
   BlockKey base_;
   VoxelKey base_cell_;
   ZeroedPages words_;
+  /// True from the first mark until the cube is flushed (the bitmap may hold marks).
+  bool dirty_ = false;
 };
 
 }  // namespace pvgrid::detail

@@ -102,8 +102,8 @@ struct TraceJob {
 /// `steps` and the jobs with an end outside the grid to `skipped`. On CPUs with AVX2 the DDA
 /// runs four rays at a time (BatchTrace.cpp), with OctoMap's arithmetic in every lane.
 void traceAndMarkAll(const std::vector<TraceJob>& jobs, double resolution, double inv_resolution,
-                     NearFieldMarks& near, SweepMarks& marks, std::size_t& steps,
-                     std::size_t& skipped);
+                     NearFieldMarks& near, LaneBuffers& lanes, SweepMarks& marks,
+                     std::size_t& steps, std::size_t& skipped);
 
 /// Casts the beams of the chunks this thread takes from `queue` into `marks`, the loop both
 /// integrators share: the near-field cube is centred on the sweep's first origin; a Hit beam
@@ -115,8 +115,8 @@ void traceAndMarkAll(const std::vector<TraceJob>& jobs, double resolution, doubl
 /// outside the grid).
 template <class Hit>
 void castBeamChunks(const Cloud& cloud, ChunkQueue& queue, const OccupancyOptions& options,
-                    double inv_resolution, NearFieldMarks& near, SweepMarks& marks,
-                    std::size_t& steps, std::size_t& skipped, Hit&& hit) {
+                    double inv_resolution, NearFieldMarks& near, LaneBuffers& lanes,
+                    SweepMarks& marks, std::size_t& steps, std::size_t& skipped, Hit&& hit) {
   constexpr double kNoStop = std::numeric_limits<double>::infinity();
   const double resolution = options.resolution;
   const double max_range = options.max_range;
@@ -142,7 +142,7 @@ void castBeamChunks(const Cloud& cloud, ChunkQueue& queue, const OccupancyOption
         jobs.push_back({origin, cutRay(origin, point, no_return_length), kNoStop});
       }
     }
-    traceAndMarkAll(jobs, resolution, inv_resolution, near, marks, steps, skipped);
+    traceAndMarkAll(jobs, resolution, inv_resolution, near, lanes, marks, steps, skipped);
   }
   near.flushInto(marks);
 }

@@ -93,9 +93,10 @@ void spreadHit(const Eigen::Vector3f& point, double sigma, const OccupancyOption
 void castBeamsRelaxed(const Cloud& cloud, detail::ChunkQueue& queue,
                       const OccupancyOptions& options, const SensorModel& sensor,
                       double inv_resolution, detail::NearFieldMarks& near,
-                      detail::SweepMarks& marks, std::size_t& steps, std::size_t& skipped) {
+                      detail::LaneBuffers& lanes, detail::SweepMarks& marks, std::size_t& steps,
+                      std::size_t& skipped) {
   const double pose_var = options.sigma_pose * options.sigma_pose;
-  detail::castBeamChunks(cloud, queue, options, inv_resolution, near, marks, steps, skipped,
+  detail::castBeamChunks(cloud, queue, options, inv_resolution, near, lanes, marks, steps, skipped,
                          [&](const Eigen::Vector3f& origin, const Eigen::Vector3f& point) {
                            // (With a max_range the norm was also taken for the range test; a beam's
                            // spreading costs far more than that second square root.)
@@ -126,7 +127,7 @@ IntegrationStats VoxelGrid::integrateRelaxed(const Cloud& cloud, int stop,
   detail::ChunkQueue queue(cloud.size(), detail::kBeamChunk);
   detail::runParallel(threads, [&](int t) {
     castBeamsRelaxed(cloud, queue, options_, sensor, inv_resolution_, scratch_->near[t],
-                     scratch_->marks[t], steps[t], skipped[t]);
+                     scratch_->lanes[t], scratch_->marks[t], steps[t], skipped[t]);
   });
   for (int t = 0; t < threads; ++t) {
     stats.ray_steps += steps[t];

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "BlockIndex.h"
+#include "LaneRays.h"
 #include "pvgrid/map/Block.h"
 
 namespace pvgrid::detail {
@@ -96,6 +97,21 @@ inline int partOf(const BlockKey& key, int parts) {
   return static_cast<int>((VoxelKeyHash()(key) >> 16) % static_cast<std::size_t>(parts));
 }
 
+/// Calls f(mark) for each block of `parts` that thread t of `threads` applies to the grid: runs
+/// of 64 consecutive grid blocks (by grid_index) per thread, so that two threads seldom write
+/// neighbouring Block objects (cache lines shared between cores; splitting by key hash put
+/// neighbours on different threads and the apply phase scaled 1.3x on two cores). A block is
+/// applied by the same thread from sweep to sweep.
+template <class F>
+void forEachAppliedBlock(const std::vector<SweepMarks*>& parts, int t, int threads, F&& f) {
+  for (SweepMarks* part : parts) {
+    for (MarkBlock& mark : part->blocks()) {
+      if (threads == 1 || static_cast<int>((mark.grid_index >> 6) % unsigned(threads)) == t)
+        f(mark);
+    }
+  }
+}
+
 /// Scratch kept by a VoxelGrid between sweeps (so buffers are reused).
 struct IntegrationScratch {
   IntegrationScratch();
@@ -111,6 +127,8 @@ struct IntegrationScratch {
   std::vector<SweepMarks*> parts;
   /// One near-field bitmap per worker thread (crisp mode).
   std::vector<NearFieldMarks> near;
+  /// The lanes' ray buffers of each worker thread.
+  std::vector<LaneBuffers> lanes;
 };
 
 }  // namespace pvgrid::detail

@@ -79,6 +79,7 @@ std::uint32_t VoxelGrid::findOrCreateBlock(const BlockKey& key) {
 
 detail::SweepMarks& VoxelGrid::prepareMarks(int threads, bool with_weights) {
   scratch_->marks.resize(static_cast<std::size_t>(threads));
+  scratch_->lanes.resize(static_cast<std::size_t>(threads));
   if (!with_weights)
     scratch_->near.resize(static_cast<std::size_t>(threads));
   for (detail::SweepMarks& m : scratch_->marks)

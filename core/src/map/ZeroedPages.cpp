@@ -5,8 +5,10 @@
 #include "ZeroedPages.h"
 
 #include <cstdlib>
+#include <mutex>
 #include <new>
 #include <utility>
+#include <vector>
 
 #if defined(__linux__)
 #include <sys/mman.h>
@@ -16,10 +18,45 @@ namespace pvgrid::detail {
 namespace {
 
 constexpr std::size_t kHugePage = std::size_t(2) << 20;
+/// Buffers kept by giveBack (one per worker thread of two grids integrating at once).
+constexpr std::size_t kPooled = 8;
+
+std::mutex& poolMutex() {
+  static std::mutex m;
+  return m;
+}
+
+std::vector<ZeroedPages>& pool() {
+  static std::vector<ZeroedPages> p;
+  return p;
+}
 
 }  // namespace
 
-ZeroedPages::ZeroedPages(std::size_t words) {
+ZeroedPages ZeroedPages::take(std::size_t words) {
+  {
+    const std::lock_guard<std::mutex> lock(poolMutex());
+    std::vector<ZeroedPages>& p = pool();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p[i].size() == words) {
+        ZeroedPages pages = std::move(p[i]);
+        p.erase(p.begin() + static_cast<std::ptrdiff_t>(i));
+        return pages;
+      }
+    }
+  }
+  return ZeroedPages(words);
+}
+
+void ZeroedPages::giveBack(ZeroedPages&& pages) {
+  if (pages.data() == nullptr)
+    return;
+  const std::lock_guard<std::mutex> lock(poolMutex());
+  if (pool().size() < kPooled)
+    pool().push_back(std::move(pages));
+}
+
+ZeroedPages::ZeroedPages(std::size_t words) : size_(words) {
   const std::size_t bytes = words * sizeof(std::uint64_t);
 #if defined(__linux__)
   mapped_bytes_ = bytes + kHugePage;
@@ -48,7 +85,8 @@ ZeroedPages::~ZeroedPages() {
 ZeroedPages::ZeroedPages(ZeroedPages&& other) noexcept
     : mapping_(std::exchange(other.mapping_, nullptr)),
       mapped_bytes_(std::exchange(other.mapped_bytes_, 0)),
-      words_(std::exchange(other.words_, nullptr)) {}
+      words_(std::exchange(other.words_, nullptr)),
+      size_(std::exchange(other.size_, 0)) {}
 
 ZeroedPages& ZeroedPages::operator=(ZeroedPages&& other) noexcept {
   if (this != &other) {
@@ -56,6 +94,7 @@ ZeroedPages& ZeroedPages::operator=(ZeroedPages&& other) noexcept {
     mapping_ = std::exchange(other.mapping_, nullptr);
     mapped_bytes_ = std::exchange(other.mapped_bytes_, 0);
     words_ = std::exchange(other.words_, nullptr);
+    size_ = std::exchange(other.size_, 0);
   }
   return *this;
 }

@@ -22,6 +22,16 @@ class ZeroedPages {
 
   /// The words.
   std::uint64_t* data() const { return words_; }
+  /// The number of words.
+  std::size_t size() const { return size_; }
+
+  /// A buffer of `words` zeroed words: one given back earlier when there is one (its pages are
+  /// mapped already), else a new one.
+  static ZeroedPages take(std::size_t words);
+  /// Keeps `pages`, whose words must all be zero again, for a later take() (a few are kept;
+  /// the others are released). Grids built one after another (a benchmark's runs, the
+  /// workbench's rebuilds) thus fault their scratch pages in once.
+  static void giveBack(ZeroedPages&& pages);
 
  private:
   void release();
@@ -29,6 +39,7 @@ class ZeroedPages {
   void* mapping_ = nullptr;
   std::size_t mapped_bytes_ = 0;
   std::uint64_t* words_ = nullptr;
+  std::size_t size_ = 0;
 };
 
 }  // namespace pvgrid::detail

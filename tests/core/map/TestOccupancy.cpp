@@ -329,6 +329,38 @@ class TestOccupancy : public QObject {
         QCOMPARE(grid.state(test::fromOctomapKey(k)), CellState::Free);
     }
   }
+  void gridsBuiltOneAfterAnotherGiveTheSameMap() {
+    // A grid's casting scratch (the near-field bitmaps) is reused by the grids built after it;
+    // a map built after other grids must equal the same map built first.
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+    const auto sweep = [&](const Eigen::Vector3f& origin) {
+      Cloud c;
+      for (int i = 0; i < 4000; ++i) {
+        const Eigen::Vector3f d(unit(rng), unit(rng), unit(rng));
+        if (d.norm() > 1e-3f)
+          c.add(origin + d.normalized() * (3.0f + 4.0f * unit(rng)), origin, BeamKind::Hit);
+      }
+      return c;
+    };
+    const Cloud a = sweep({0.1f, 0.2f, 0.3f});
+    const Cloud b = sweep({4.1f, -2.2f, 0.7f});
+    for (const int threads : {1, 2}) {
+      OccupancyOptions o = at(0.05);
+      o.threads = threads;
+      VoxelGrid first(o);
+      first.integrate(a, 0);
+      {
+        VoxelGrid other(o);
+        other.integrate(b, 0);
+        other.integrate(a, 1);
+      }
+      VoxelGrid again(o);
+      again.integrate(a, 0);
+      QVERIFY(first.counts().observed() > 10000);
+      QVERIFY(test::sameCells(first, again));
+    }
+  }
   void rayStepsAndSkippedBeamsMatchEachBeamsRayKeys() {
     // Every kind of beam the casting treats apart: hits within and beyond max_range (cut there,
     // no hit), no-return beams (free up to no_return_free_length), and hits whose end lies
