@@ -86,6 +86,11 @@ target_include_directories(pvgrid_core PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(pvgrid_core PUBLIC cxx_std_17)
 target_compile_definitions(pvgrid_core PRIVATE PVGRID_VERSION_STRING="${PROJECT_VERSION}")
+# The ray casting reproduces OctoMap's float and double arithmetic bit for bit: no fused
+# multiply-add may replace a multiplication and an addition, whatever -march a build adds.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(pvgrid_core PRIVATE -ffp-contract=off)
+endif()
 target_link_libraries(pvgrid_core
   PUBLIC Eigen3::Eigen Threads::Threads
   PRIVATE pvgrid_warnings nlohmann_json::nlohmann_json)

@@ -174,13 +174,13 @@ __attribute__((target("avx2"))) void traceInLanesAvx2(LaneFeeder& feeder) {
 
 namespace {
 
+#if PVGRID_LANES
+
 /// True when the environment variable `name` is set to something other than "" or "0".
 bool envSet(const char* name) {
   const char* value = std::getenv(name);
   return value != nullptr && *value != '\0' && std::string(value) != "0";
 }
-
-#if PVGRID_LANES
 
 /// Whether traceAndMarkAll runs the lanes' loops (the CPU has AVX2 and PVGRID_SCALAR_DDA is
 /// unset or 0), decided once.

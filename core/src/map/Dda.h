@@ -63,7 +63,8 @@ struct DdaStart {
 };
 
 /// Starts the DDA of origin -> end: -1 when an end is outside the grid (the ray is skipped), 0
-/// when there is nothing to visit (both ends in one cell, or stop_distance <= 0), else 1 with
+/// when there is nothing to visit (both ends in one cell, a float length of 0, or
+/// stop_distance <= 0), else 1 with
 /// `s` set (the origin's cell, s.key, is the first cell to visit).
 inline int startDda(const Eigen::Vector3f& origin, const Eigen::Vector3f& end, double resolution,
                     double inv_resolution, double stop_distance, DdaStart& s) {
@@ -76,6 +77,11 @@ inline int startDda(const Eigen::Vector3f& origin, const Eigen::Vector3f& end, d
 
   Eigen::Vector3f direction = end - origin;
   const float length = static_cast<float>(octomapNorm(direction));
+  // Ends a few float steps apart around a cell border (about 1e-20 m) lie in two cells but
+  // their squared distance underflows to 0: the direction would be 0/0 and OctoMap's loop
+  // would never end. Such a ray has nothing to visit.
+  if (!(length > 0.0f))
+    return 0;
   direction.x() /= length;
   direction.y() /= length;
   direction.z() /= length;

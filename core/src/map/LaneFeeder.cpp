@@ -72,7 +72,7 @@ __attribute__((target("avx2"))) void startDdaInLanes(const TraceJob* jobs, doubl
     r.key_end = {std::int32_t(keys_end[0][l]), std::int32_t(keys_end[1][l]),
                  std::int32_t(keys_end[2][l])};
     started[l] = 0;
-    if (r.key == r.key_end || !(jobs[l].stop > 0.0))
+    if (r.key == r.key_end || !(lengths[l] > 0.0) || !(jobs[l].stop > 0.0))
       continue;
     r.remaining = 0;
     for (int i = 0; i < 3; ++i) {

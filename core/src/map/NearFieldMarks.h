@@ -4,12 +4,14 @@
 /// happen (neighbouring beams cross the same cells there). Marking a cell is pure arithmetic (no
 /// hash lookup, no dependent loads), so the DDA loop stays call-free. The bit of the cell at
 /// (x, y, z) relative to the cube's corner is x | y << 9 | z << 18: each axis takes 9 bits, of
-/// which the cube uses 8, so a DDA that carries its key packed the same way (BatchTrace.cpp) finds
+/// which the cube uses 8, so a DDA that carries its key packed the same way (NearTrace.cpp) finds
 /// the bit with one shift and sees a step out of the cube in the ninth bit. The unused half of
-/// each row is never touched. Cells outside the cube go to the hashed SweepMarks. Private to the
-/// map code.
+/// each row is never marked (but for one scratch word). Cells outside the cube go to the hashed
+/// SweepMarks. Private to the map code.
 
+#include <algorithm>
 #include <cstdint>
+
 #include "SweepMarks.h"
 #include "ZeroedPages.h"
 
@@ -27,10 +29,10 @@ class NearFieldMarks {
   static constexpr int kAxisBits = 9;
   /// Words per row of cells along x (512 bits, the first 256 used).
   static constexpr std::uint32_t kRowWords = (1u << kAxisBits) / 64;
-  /// Words of the bitmap.
-  static constexpr std::uint32_t kWords = 1u << (3 * kAxisBits - 6);
+  /// Words of the bitmap: up to the row of cell (0, 0, kCells), 8 MiB.
+  static constexpr std::uint32_t kWords = (kCells << (2 * kAxisBits)) / 64;
   /// A scratch word that a branch-free marking loop may OR into for lanes that mark nothing:
-  /// in the unused half of the first row, so never read.
+  /// in the unused half of the first row, so never read (flushInto clears it).
   static constexpr std::uint32_t kScratchWord = kRowWords / 2;
 
   /// The bit number of the cell (ux, uy, uz) relative to the cube's corner, each below kCells.
@@ -47,8 +49,13 @@ class NearFieldMarks {
   NearFieldMarks(NearFieldMarks&&) noexcept = default;
   NearFieldMarks& operator=(NearFieldMarks&&) noexcept = default;
 
-  /// Centres the (empty) cube on cell `center`, block-aligned.
+  /// Centres the cube on cell `center`, block-aligned, and empties it if a sweep left marks in
+  /// it (an exception between marking and flushInto).
   void center(const VoxelKey& center) {
+    if (dirty_) {
+      std::fill(words_.data(), words_.data() + kWords, std::uint64_t(0));
+      dirty_ = false;
+    }
     const std::int32_t half = kBlocks / 2;
     base_ = {(center.x >> kBlockShift) - half, (center.y >> kBlockShift) - half,
              (center.z >> kBlockShift) - half};
@@ -139,6 +146,7 @@ class NearFieldMarks {
         }
       }
     }
+    words_.data()[kScratchWord] = 0;
     dirty_ = false;
   }
 

@@ -21,14 +21,16 @@ constexpr std::size_t kHugePage = std::size_t(2) << 20;
 /// Buffers kept by giveBack (one per worker thread of two grids integrating at once).
 constexpr std::size_t kPooled = 8;
 
+// Created on first use and never destroyed, so that a grid destroyed during static
+// destruction (one held in a global) can still give its buffers back.
 std::mutex& poolMutex() {
-  static std::mutex m;
-  return m;
+  static std::mutex* m = new std::mutex;
+  return *m;
 }
 
 std::vector<ZeroedPages>& pool() {
-  static std::vector<ZeroedPages> p;
-  return p;
+  static std::vector<ZeroedPages>* p = new std::vector<ZeroedPages>;
+  return *p;
 }
 
 }  // namespace

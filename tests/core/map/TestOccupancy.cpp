@@ -329,6 +329,30 @@ class TestOccupancy : public QObject {
         QCOMPARE(grid.state(test::fromOctomapKey(k)), CellState::Free);
     }
   }
+  void raysOfZeroFloatLengthVisitNothing() {
+    // Ends a few float steps apart around a cell border lie in two cells, but their squared
+    // distance underflows to 0 in float: OctoMap's loop would never end. Such a ray visits
+    // nothing (its end cell is still hit); enough of them to fill the lanes and the four-ray
+    // start.
+    const Eigen::Vector3f origin(0.0f, 1e-30f, 1e-30f);
+    const Eigen::Vector3f end(0.0f, -1e-30f, 0.0f);
+    std::vector<VoxelKey> keys;
+    QVERIFY(computeRayKeys(origin, end, 0.05, keys));
+    QVERIFY(keys.empty());
+    Cloud c;
+    for (int i = 0; i < 37; ++i)
+      c.add(end, origin, BeamKind::Hit);
+    for (const int threads : {1, 2}) {
+      OccupancyOptions o = at(0.05);
+      o.threads = threads;
+      VoxelGrid grid(o);
+      const IntegrationStats stats = grid.integrate(c, 0);
+      QCOMPARE(stats.ray_steps, std::size_t(0));
+      QCOMPARE(grid.counts().occupied, std::size_t(1));
+      QCOMPARE(grid.counts().free, std::size_t(0));
+      QCOMPARE(grid.state(VoxelKey{0, -1, 0}), CellState::Occupied);
+    }
+  }
   void gridsBuiltOneAfterAnotherGiveTheSameMap() {
     // A grid's casting scratch (the near-field bitmaps) is reused by the grids built after it;
     // a map built after other grids must equal the same map built first.
