@@ -49,7 +49,7 @@ void traceOneByOne(const std::vector<TraceJob>& jobs, double resolution, double 
 // version, with mask registers and 32 vector registers, measured no faster on this machine.)
 
 /// The lanes' loop: masks are vectors of all-ones or all-zeros lanes.
-__attribute__((target("avx2"))) void traceInLanesAvx2(LaneFeeder& feeder) {
+__attribute__((target("avx2,bmi2"))) void traceInLanesAvx2(LaneFeeder& feeder) {
   alignas(32) Lanes lanes = {};
   for (int l = 0; l < kLanes; ++l)
     feeder.refill(lanes, l);
@@ -61,10 +61,9 @@ __attribute__((target("avx2"))) void traceInLanesAvx2(LaneFeeder& feeder) {
   const __m256i one = _mm256_set1_epi64x(1);
   const __m256i zero = _mm256_setzero_si256();
   const __m256i outside = _mm256_set1_epi64x(~std::int64_t(NearFieldMarks::kCells - 1));
-  const __m256i low6 = _mm256_set1_epi64x(63);
-  const __m256i scratch = _mm256_set1_epi64x(NearFieldMarks::kScratchWord);
-  alignas(32) std::int64_t word_index[kLanes];
-  alignas(32) std::int64_t bits[kLanes];
+  // The bit number of lanes that mark nothing: the scratch word's first bit.
+  const __m256i scratch_bit = _mm256_set1_epi64x(std::int64_t(NearFieldMarks::kScratchWord) * 64);
+  alignas(32) std::int64_t bit_numbers[kLanes];
 
   for (;;) {
     // (Re)load the lanes; they stay in registers until a ray ends.
@@ -122,22 +121,22 @@ __attribute__((target("avx2"))) void traceInLanesAvx2(LaneFeeder& feeder) {
       const __m256i visit = _mm256_andnot_si256(done, active);
       visited = _mm256_sub_epi64(visited, visit);
 
-      // Near-field marks: bit x & 63 of word x >> 6 | y << 3 | z << 12 (NearFieldMarks::bitOf).
-      // Lanes that mark nothing OR into the scratch word.
+      // Near-field marks: bit number x | y << 9 | z << 18 (NearFieldMarks::bitOf), split into
+      // word and bit by scalar shifts (as in the near pass). Lanes that mark nothing OR into
+      // the scratch word.
       const __m256i any = _mm256_or_si256(_mm256_or_si256(kx, ky), kz);
       const __m256i inside = _mm256_cmpeq_epi64(_mm256_and_si256(any, outside), zero);
       const __m256i mark = _mm256_and_si256(visit, inside);
-      const __m256i word =
-          _mm256_or_si256(_mm256_or_si256(_mm256_srli_epi64(kx, 6), _mm256_slli_epi64(ky, 3)),
-                          _mm256_slli_epi64(kz, 12));
-      const __m256i bit = _mm256_and_si256(kx, low6);
-      _mm256_store_si256(reinterpret_cast<__m256i*>(word_index),
-                         _mm256_blendv_epi8(scratch, word, mark));
-      _mm256_store_si256(reinterpret_cast<__m256i*>(bits), _mm256_sllv_epi64(one, bit));
-      words[word_index[0]] |= static_cast<std::uint64_t>(bits[0]);
-      words[word_index[1]] |= static_cast<std::uint64_t>(bits[1]);
-      words[word_index[2]] |= static_cast<std::uint64_t>(bits[2]);
-      words[word_index[3]] |= static_cast<std::uint64_t>(bits[3]);
+      const __m256i bit_number =
+          _mm256_or_si256(_mm256_or_si256(kx, _mm256_slli_epi64(ky, NearFieldMarks::kAxisBits)),
+                          _mm256_slli_epi64(kz, 2 * NearFieldMarks::kAxisBits));
+      _mm256_store_si256(reinterpret_cast<__m256i*>(bit_numbers),
+                         _mm256_blendv_epi8(scratch_bit, bit_number, mark));
+      asm volatile("" ::: "memory");
+      for (int l = 0; l < kLanes; ++l) {
+        const std::uint64_t u = static_cast<std::uint64_t>(bit_numbers[l]);
+        words[u >> 6] |= std::uint64_t(1) << (u & 63);
+      }
 
       const int far = _mm256_movemask_pd(_mm256_castsi256_pd(_mm256_andnot_si256(inside, visit)));
       if (far != 0) {
@@ -182,23 +181,24 @@ bool envSet(const char* name) {
   return value != nullptr && *value != '\0' && std::string(value) != "0";
 }
 
-/// Whether traceAndMarkAll runs the lanes' loops (the CPU has AVX2 and PVGRID_SCALAR_DDA is
-/// unset or 0), decided once.
+/// Whether traceAndMarkAll runs the lanes' loops (the CPU has AVX2 and BMI2, and
+/// PVGRID_SCALAR_DDA is unset or 0), decided once.
 bool batchTraceUsesLanes() {
   static const bool enabled = [] {
     __builtin_cpu_init();
-    return __builtin_cpu_supports("avx2") && !envSet("PVGRID_SCALAR_DDA");
+    return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("bmi2") &&
+           !envSet("PVGRID_SCALAR_DDA");
   }();
   return enabled;
 }
 
-/// Whether the near pass runs in eight AVX-512 lanes (the CPU has AVX-512 F and DQ and
+/// Whether the near pass runs in eight AVX-512 lanes (the CPU has AVX-512 F and DQ, and BMI2, and
 /// PVGRID_DDA_AVX2 is unset or 0), decided once.
 bool nearPassUsesAvx512() {
   static const bool enabled = [] {
     __builtin_cpu_init();
     return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
-           !envSet("PVGRID_DDA_AVX2");
+           __builtin_cpu_supports("bmi2") && !envSet("PVGRID_DDA_AVX2");
   }();
   return enabled;
 }

@@ -325,7 +325,7 @@ class LaneFeeder {
 void traceInLanesAvx2(LaneFeeder& feeder);
 /// The near pass for crisp rays in four AVX2 lanes (NearTrace.cpp).
 void traceNearInLanesAvx2(LaneFeeder& feeder);
-/// The near pass in eight AVX-512 lanes (NearTrace.cpp); needs AVX-512 F and DQ.
+/// The near pass in eight AVX-512 lanes (NearTrace.cpp); needs AVX-512 F and DQ, and BMI2.
 void traceNearInLanesAvx512(LaneFeeder& feeder);
 
 }  // namespace pvgrid::detail

@@ -16,7 +16,7 @@ namespace pvgrid::detail {
 /// the keys packed and mirrored (NearLanes), so a step is one add, the end test one compare,
 /// the cube test one AND and the bit number one XOR. A ray that steps out of the cube is handed
 /// on (LaneFeeder::handOn) to traceInLanesAvx2, which marks the far cells.
-__attribute__((target("avx2"))) void traceNearInLanesAvx2(LaneFeeder& feeder) {
+__attribute__((target("avx2,bmi2"))) void traceNearInLanesAvx2(LaneFeeder& feeder) {
   alignas(64) NearLanes<kLanes> lanes = {};
   feeder.useLanes(kLanes);
   for (int l = 0; l < kLanes; ++l)
@@ -33,10 +33,8 @@ __attribute__((target("avx2"))) void traceNearInLanesAvx2(LaneFeeder& feeder) {
       _mm256_castsi256_pd(_mm256_set1_epi64x(std::int64_t(1) << (2 * kAxisBits)));
   const __m256i guards = _mm256_set1_epi64x(kFieldGuards);
   const __m256i zero = _mm256_setzero_si256();
-  const __m256i low6 = _mm256_set1_epi64x(63);
-  const __m256i scratch = _mm256_set1_epi64x(NearFieldMarks::kScratchWord);
+  const __m256i scratch_bit = _mm256_set1_epi64x(std::int64_t(NearFieldMarks::kScratchWord) * 64);
   alignas(32) std::int64_t word_index[kLanes];
-  alignas(32) std::int64_t bits[kLanes];
   alignas(32) std::int64_t left[kLanes];
 
   for (;;) {
@@ -80,13 +78,12 @@ __attribute__((target("avx2"))) void traceNearInLanesAvx2(LaneFeeder& feeder) {
       const __m256i mark = _mm256_and_si256(visit, inside);
       const __m256i bit_number = _mm256_xor_si256(key, mirror);
       _mm256_store_si256(reinterpret_cast<__m256i*>(word_index),
-                         _mm256_blendv_epi8(scratch, _mm256_srli_epi64(bit_number, 6), mark));
-      _mm256_store_si256(reinterpret_cast<__m256i*>(bits),
-                         _mm256_sllv_epi64(one, _mm256_and_si256(bit_number, low6)));
-      words[word_index[0]] |= static_cast<std::uint64_t>(bits[0]);
-      words[word_index[1]] |= static_cast<std::uint64_t>(bits[1]);
-      words[word_index[2]] |= static_cast<std::uint64_t>(bits[2]);
-      words[word_index[3]] |= static_cast<std::uint64_t>(bits[3]);
+                         _mm256_blendv_epi8(scratch_bit, bit_number, mark));
+      asm volatile("" ::: "memory");
+      for (int l = 0; l < kLanes; ++l) {
+        const std::uint64_t u = static_cast<std::uint64_t>(word_index[l]);
+        words[u >> 6] |= std::uint64_t(1) << (u & 63);
+      }
       // A lane ends its ray at its end, and leaves the cube when it visits a cell outside.
       ended = _mm256_movemask_pd(_mm256_castsi256_pd(_mm256_andnot_si256(mark, active)));
     }
@@ -114,7 +111,7 @@ __attribute__((target("avx2"))) void traceNearInLanesAvx2(LaneFeeder& feeder) {
 /// The near pass in the eight lanes of AVX-512 registers, as traceNearInLanesAvx2 with the
 /// axis choice and the lane states in mask registers: the chosen axis' t and key are masked
 /// adds, so an axis not stepped is left as it is, as in OctoMap's loop.
-__attribute__((target("avx512f,avx512dq"))) void traceNearInLanesAvx512(LaneFeeder& feeder) {
+__attribute__((target("avx512f,avx512dq,bmi2"))) void traceNearInLanesAvx512(LaneFeeder& feeder) {
   constexpr int kWide = kMaxLanes;
   alignas(64) NearLanes<kWide> lanes = {};
   feeder.useLanes(kWide);
@@ -127,10 +124,9 @@ __attribute__((target("avx512f,avx512dq"))) void traceNearInLanesAvx512(LaneFeed
   const __m512i step_y = _mm512_set1_epi64(std::int64_t(1) << kAxisBits);
   const __m512i step_z = _mm512_set1_epi64(std::int64_t(1) << (2 * kAxisBits));
   const __m512i guards = _mm512_set1_epi64(kFieldGuards);
-  const __m512i low6 = _mm512_set1_epi64(63);
-  const __m512i scratch = _mm512_set1_epi64(NearFieldMarks::kScratchWord);
-  alignas(64) std::int64_t word_index[kWide];
-  alignas(64) std::int64_t bits[kWide];
+  // The bit number of lanes that mark nothing: the scratch word's first bit.
+  const __m512i scratch_bit = _mm512_set1_epi64(std::int64_t(NearFieldMarks::kScratchWord) * 64);
+  alignas(64) std::int64_t bit_numbers[kWide];
 
   for (;;) {
     __m512d tx = _mm512_load_pd(lanes.tx);
@@ -169,11 +165,15 @@ __attribute__((target("avx512f,avx512dq"))) void traceNearInLanesAvx512(LaneFeed
       visited += static_cast<std::size_t>(__builtin_popcount(_cvtmask8_u32(visit)));
       const __mmask8 mark = _kand_mask8(visit, _mm512_testn_epi64_mask(key, guards));
       const __m512i bit_number = _mm512_xor_si512(key, mirror);
-      _mm512_store_si512(word_index,
-                         _mm512_mask_blend_epi64(mark, scratch, _mm512_srli_epi64(bit_number, 6)));
-      _mm512_store_si512(bits, _mm512_sllv_epi64(one, _mm512_and_si512(bit_number, low6)));
-      for (int l = 0; l < kWide; ++l)
-        words[word_index[l]] |= static_cast<std::uint64_t>(bits[l]);
+      _mm512_store_si512(bit_numbers, _mm512_mask_blend_epi64(mark, scratch_bit, bit_number));
+      // The bit numbers are read back from memory and split into word and bit by scalar
+      // shifts: left to itself, GCC takes the word indices and bits out of two vectors with 32
+      // extract instructions, which cost more (9 % of the sample room's integration time).
+      asm volatile("" ::: "memory");
+      for (int l = 0; l < kWide; ++l) {
+        const std::uint64_t u = static_cast<std::uint64_t>(bit_numbers[l]);
+        words[u >> 6] |= std::uint64_t(1) << (u & 63);
+      }
       ended = _kandn_mask8(mark, active);
     }
     _mm512_store_pd(lanes.tx, tx);
