@@ -74,6 +74,7 @@ class LaneFeeder {
   LaneFeeder(LaneBuffers& buffers, double resolution, double inv_resolution, NearFieldMarks& near,
              SweepMarks& marks, std::size_t& steps, std::size_t& skipped)
       : rays_(buffers.rays),
+        near_rays_(buffers.near_rays),
         far_rays_(buffers.far_rays),
         far_(buffers.far),
         resolution_(resolution),
@@ -152,31 +153,79 @@ class LaneFeeder {
         lanes.active[l] = 0;
         return;
       }
-      const LaneRay& r = rays_[i];
-      if (((r.kx | r.ky | r.kz) & ~kLastCell) != 0) {
-        far_rays_.push_back(r);
-        continue;
+      NearRay r;
+      if (nearRayOf(i, r)) {
+        putNearRay(lanes, l, r);
+        return;
       }
-      const std::int64_t mx = r.sx < 0 ? kLastCell : 0;
-      const std::int64_t my = r.sy < 0 ? kLastCell : 0;
-      const std::int64_t mz = r.sz < 0 ? kLastCell : 0;
-      const std::int64_t ex = r.sx < 0 ? kLastCell - r.ex : r.ex;
-      const std::int64_t ey = r.sy < 0 ? kLastCell - r.ey : r.ey;
-      const std::int64_t ez = r.sz < 0 ? kLastCell - r.ez : r.ez;
-      lanes.tx[l] = r.tx;
-      lanes.ty[l] = r.ty;
-      lanes.tz[l] = r.tz;
-      lanes.dx[l] = r.dx;
-      lanes.dy[l] = r.dy;
-      lanes.dz[l] = r.dz;
-      lanes.length[l] = r.length;
-      lanes.key[l] = pack(r.kx ^ mx, r.ky ^ my, r.kz ^ mz);
-      lanes.end[l] = ((ex | ey | ez) & ~kLastCell) == 0 ? pack(ex, ey, ez) : -1;
-      lanes.mirror[l] = pack(mx, my, mz);
-      lanes.active[l] = -1;
-      lanes.ray[l] = std::int64_t(i);
-      return;
     }
+  }
+
+  /// Puts `r` in lane l.
+  template <int N>
+  static void putNearRay(NearLanes<N>& lanes, int l, const NearRay& r) {
+    lanes.tx[l] = r.tx;
+    lanes.ty[l] = r.ty;
+    lanes.tz[l] = r.tz;
+    lanes.dx[l] = r.dx;
+    lanes.dy[l] = r.dy;
+    lanes.dz[l] = r.dz;
+    lanes.length[l] = r.length;
+    lanes.key[l] = r.key;
+    lanes.end[l] = r.end;
+    lanes.mirror[l] = r.mirror;
+    lanes.active[l] = -1;
+    lanes.ray[l] = r.ray;
+  }
+
+  /// The started rays in the near pass's form, in a queue (near_rays of the buffers), taken
+  /// from `parts` parts of the chunk in turn, so that lanes refilled at about the same time get
+  /// rays from different parts (neighbouring beams mark the same bitmap words); rays that start
+  /// outside the cube are handed on at once. Converting them in one loop beforehand is cheaper
+  /// than converting each as its lane takes it.
+  const std::vector<NearRay>& queueNearRays(int parts) {
+    splitIntoParts(parts);
+    near_rays_.clear();
+    for (bool any = true; any;) {
+      any = false;
+      for (int p = 0; p < parts; ++p) {
+        if (next_[p] == last_[p])
+          continue;
+        any = true;
+        NearRay r;
+        if (nearRayOf(next_[p]++, r))
+          near_rays_.push_back(r);
+      }
+    }
+    return near_rays_;
+  }
+
+  /// Started ray i in the near pass's form; false (and handed on to the far pass) when it
+  /// starts outside the cube.
+  bool nearRayOf(std::size_t i, NearRay& out) {
+    const LaneRay& r = rays_[i];
+    if (((r.kx | r.ky | r.kz) & ~kLastCell) != 0) {
+      far_rays_.push_back(r);
+      return false;
+    }
+    const std::int64_t mx = r.sx < 0 ? kLastCell : 0;
+    const std::int64_t my = r.sy < 0 ? kLastCell : 0;
+    const std::int64_t mz = r.sz < 0 ? kLastCell : 0;
+    const std::int64_t ex = r.sx < 0 ? kLastCell - r.ex : r.ex;
+    const std::int64_t ey = r.sy < 0 ? kLastCell - r.ey : r.ey;
+    const std::int64_t ez = r.sz < 0 ? kLastCell - r.ez : r.ez;
+    out = {r.tx,
+           r.ty,
+           r.tz,
+           r.dx,
+           r.dy,
+           r.dz,
+           r.length,
+           pack(r.kx ^ mx, r.ky ^ my, r.kz ^ mz),
+           ((ex | ey | ez) & ~kLastCell) == 0 ? pack(ex, ey, ez) : -1,
+           pack(mx, my, mz),
+           std::int64_t(i)};
+    return true;
   }
 
   /// Lane l's ray has stepped out of the cube (its state is the one after the step): unless
@@ -305,6 +354,7 @@ class LaneFeeder {
   }
 
   std::vector<LaneRay>& rays_;
+  std::vector<NearRay>& near_rays_;
   std::vector<LaneRay>& far_rays_;
   std::vector<VoxelKey>* far_;
   double resolution_;

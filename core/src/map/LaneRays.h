@@ -25,12 +25,21 @@ struct LaneRay {
   std::size_t bound;
 };
 
+/// A started ray in the near pass's form (NearLanes: key packed and mirrored; `ray` is its
+/// index among the LaneFeeder's started rays).
+struct NearRay {
+  double tx, ty, tz, dx, dy, dz, length;
+  std::int64_t key, end, mirror, ray;
+};
+
 /// The buffers of LaneFeeder (the scalar loop uses far[0]), one per worker thread, kept from
 /// chunk to chunk and sweep to sweep (a chunk takes a few hundred microseconds; allocating them
 /// anew, as each sweep's new worker thread did with thread-local buffers, took several percent
 /// of that).
 struct LaneBuffers {
   std::vector<LaneRay> rays;
+  /// The eight-lane near pass's queue of rays, as LaneFeeder::queueNearRays leaves it.
+  std::vector<NearRay> near_rays;
   /// The rays the near pass handed on (they left the cube, or started outside it).
   std::vector<LaneRay> far_rays;
   std::vector<VoxelKey> far[kLanes];

@@ -113,10 +113,18 @@ __attribute__((target("avx2,bmi2"))) void traceNearInLanesAvx2(LaneFeeder& feede
 /// adds, so an axis not stepped is left as it is, as in OctoMap's loop.
 __attribute__((target("avx512f,avx512dq,bmi2"))) void traceNearInLanesAvx512(LaneFeeder& feeder) {
   constexpr int kWide = kMaxLanes;
+  const std::vector<NearRay>& queue = feeder.queueNearRays(kWide);
+  std::size_t head = 0;
   alignas(64) NearLanes<kWide> lanes = {};
-  feeder.useLanes(kWide);
+  // Lane l takes the next ray of the queue, or becomes inactive when none is left.
+  const auto refill = [&](int l) {
+    if (head == queue.size())
+      lanes.active[l] = 0;
+    else
+      LaneFeeder::putNearRay(lanes, l, queue[head++]);
+  };
   for (int l = 0; l < kWide; ++l)
-    feeder.refillNear(lanes, l);
+    refill(l);
   std::size_t visited = 0;
 
   std::uint64_t* const words = feeder.words();
@@ -184,7 +192,7 @@ __attribute__((target("avx512f,avx512dq,bmi2"))) void traceNearInLanesAvx512(Lan
       const int l = __builtin_ctz(e);
       if (((_cvtmask8_u32(visit) >> l) & 1u) != 0 && !feeder.handOn(lanes, l))
         --visited;
-      feeder.refillNear(lanes, l);
+      refill(l);
     }
   }
   feeder.addSteps(visited);
