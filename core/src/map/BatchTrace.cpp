@@ -121,15 +121,14 @@ __attribute__((target("avx2,bmi2"))) void traceInLanesAvx2(LaneFeeder& feeder) {
       const __m256i visit = _mm256_andnot_si256(done, active);
       visited = _mm256_sub_epi64(visited, visit);
 
-      // Near-field marks: bit number x | y << 9 | z << 18 (NearFieldMarks::bitOf), split into
+      // Near-field marks: bit number x | y << 8 | z << 16 (NearFieldMarks::bitOf), split into
       // word and bit by scalar shifts (as in the near pass). Lanes that mark nothing OR into
       // the scratch word.
       const __m256i any = _mm256_or_si256(_mm256_or_si256(kx, ky), kz);
       const __m256i inside = _mm256_cmpeq_epi64(_mm256_and_si256(any, outside), zero);
       const __m256i mark = _mm256_and_si256(visit, inside);
       const __m256i bit_number =
-          _mm256_or_si256(_mm256_or_si256(kx, _mm256_slli_epi64(ky, NearFieldMarks::kAxisBits)),
-                          _mm256_slli_epi64(kz, 2 * NearFieldMarks::kAxisBits));
+          _mm256_or_si256(_mm256_or_si256(kx, _mm256_slli_epi64(ky, 8)), _mm256_slli_epi64(kz, 16));
       _mm256_store_si256(reinterpret_cast<__m256i*>(bit_numbers),
                          _mm256_blendv_epi8(scratch_bit, bit_number, mark));
       asm volatile("" ::: "memory");
@@ -192,13 +191,14 @@ bool batchTraceUsesLanes() {
   return enabled;
 }
 
-/// Whether the near pass runs in eight AVX-512 lanes (the CPU has AVX-512 F and DQ, and BMI2, and
+/// Whether the near pass runs in eight AVX-512 lanes (the CPU has AVX-512 F, DQ and VBMI, BMI2, and
 /// PVGRID_DDA_AVX2 is unset or 0), decided once.
 bool nearPassUsesAvx512() {
   static const bool enabled = [] {
     __builtin_cpu_init();
     return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
-           __builtin_cpu_supports("bmi2") && !envSet("PVGRID_DDA_AVX2");
+           __builtin_cpu_supports("avx512vbmi") && __builtin_cpu_supports("bmi2") &&
+           !envSet("PVGRID_DDA_AVX2");
   }();
   return enabled;
 }

@@ -40,8 +40,8 @@ struct Lanes {
 /// changes ray. A key is packed and mirrored: x' | y' << 9 | z' << 18 relative to the cube's
 /// corner, an axis that steps down counted from 255 (x' = 255 - x), so that every step adds one
 /// to a field and a step out of the cube sets a field's ninth bit. `mirror` holds 255 in the
-/// fields counted down: key ^ mirror is then the cell's bit number in the near-field bitmap
-/// (NearFieldMarks::bitOf) while the cell lies in the cube.
+/// fields counted down: key ^ mirror then holds the cell's coordinates x | y << 9 | z << 18
+/// while the cell lies in the cube (NearFieldMarks::bitOf packs them 8 bits apart).
 template <int N>
 struct NearLanes {
   alignas(64) double tx[N], ty[N], tz[N];
@@ -53,9 +53,9 @@ struct NearLanes {
   alignas(64) std::int64_t ray[N], active[N];
 };
 
-/// Bits per axis of a packed key (NearFieldMarks::kAxisBits), the fields' ninth bits, and the
+/// Bits per axis of a packed key (the cube's 8 and a guard bit), the fields' guard bits, and the
 /// largest coordinate in the cube.
-constexpr int kAxisBits = NearFieldMarks::kAxisBits;
+constexpr int kAxisBits = 9;
 constexpr std::int64_t kFieldGuards = (std::int64_t(1) << 8) |
                                       (std::int64_t(1) << (8 + kAxisBits)) |
                                       (std::int64_t(1) << (8 + 2 * kAxisBits));
@@ -375,7 +375,7 @@ class LaneFeeder {
 void traceInLanesAvx2(LaneFeeder& feeder);
 /// The near pass for crisp rays in four AVX2 lanes (NearTrace.cpp).
 void traceNearInLanesAvx2(LaneFeeder& feeder);
-/// The near pass in eight AVX-512 lanes (NearTrace.cpp); needs AVX-512 F and DQ, and BMI2.
+/// The near pass in eight AVX-512 lanes (NearTrace.cpp); needs AVX-512 F, DQ and VBMI, and BMI2.
 void traceNearInLanesAvx512(LaneFeeder& feeder);
 
 }  // namespace pvgrid::detail

@@ -3,10 +3,9 @@
 /// A dense miss bitmap of the cube of cells around the sensor, where most ray steps of a sweep
 /// happen (neighbouring beams cross the same cells there). Marking a cell is pure arithmetic (no
 /// hash lookup, no dependent loads), so the DDA loop stays call-free. The bit of the cell at
-/// (x, y, z) relative to the cube's corner is x | y << 9 | z << 18: each axis takes 9 bits, of
-/// which the cube uses 8, so a DDA that carries its key packed the same way (NearTrace.cpp) finds
-/// the bit with one shift and sees a step out of the cube in the ninth bit. The unused half of
-/// each row is never marked (but for one scratch word). Cells outside the cube go to the hashed
+/// (x, y, z) relative to the cube's corner is x | y << 8 | z << 16: a row of 256 cells along x
+/// is 32 bytes, and the DDA loops compute the bit number from their packed keys in one to seven
+/// vector instructions (BatchTrace.cpp, NearTrace.cpp). Cells outside the cube go to the hashed
 /// SweepMarks. Private to the map code.
 
 #include <algorithm>
@@ -25,22 +24,20 @@ class NearFieldMarks {
   /// Cells per axis of the cube.
   static constexpr std::uint32_t kCells = kBlocks * kBlockEdge;
 
-  /// Bits per axis in a cell's bit number (the cube uses the low 8).
-  static constexpr int kAxisBits = 9;
-  /// Words per row of cells along x (512 bits, the first 256 used).
-  static constexpr std::uint32_t kRowWords = (1u << kAxisBits) / 64;
-  /// Words of the bitmap: up to the row of cell (0, 0, kCells), 8 MiB.
-  static constexpr std::uint32_t kWords = (kCells << (2 * kAxisBits)) / 64;
-  /// A scratch word that a branch-free marking loop may OR into for lanes that mark nothing:
-  /// in the unused half of the first row, so never read (flushInto clears it).
-  static constexpr std::uint32_t kScratchWord = kRowWords / 2;
+  /// Words per row of cells along x.
+  static constexpr std::uint32_t kRowWords = kCells / 64;
+  /// Words of the bitmap (2 MiB).
+  static constexpr std::uint32_t kWords = kCells * kCells * kRowWords;
+  /// A scratch word after the bitmap that a branch-free marking loop may OR into for lanes that
+  /// mark nothing (never read; flushInto clears it).
+  static constexpr std::uint32_t kScratchWord = kWords;
 
   /// The bit number of the cell (ux, uy, uz) relative to the cube's corner, each below kCells.
   static std::uint32_t bitOf(std::uint32_t ux, std::uint32_t uy, std::uint32_t uz) {
-    return ux | (uy << kAxisBits) | (uz << (2 * kAxisBits));
+    return ux | (uy << 8) | (uz << 16);
   }
 
-  NearFieldMarks() : words_(ZeroedPages::take(kWords)) {}
+  NearFieldMarks() : words_(ZeroedPages::take(kWords + 8)) {}
   /// Gives the bitmap back for the next grid unless marks may be left in it.
   ~NearFieldMarks() {
     if (!dirty_)
@@ -53,7 +50,7 @@ class NearFieldMarks {
   /// it (an exception between marking and flushInto).
   void center(const VoxelKey& center) {
     if (dirty_) {
-      std::fill(words_.data(), words_.data() + kWords, std::uint64_t(0));
+      std::fill(words_.data(), words_.data() + kWords + 1, std::uint64_t(0));
       dirty_ = false;
     }
     const std::int32_t half = kBlocks / 2;
@@ -104,7 +101,7 @@ class NearFieldMarks {
   /// blocks, the union of its 64 cell rows tells which blocks hold marks; their bytes are then
   /// gathered into the blocks' masks (bit (x & 7) | (y & 7) << 3 | (z & 7) << 6).
   void flushInto(SweepMarks& marks) {
-    constexpr std::uint32_t kUsedWords = kCells / 64;
+    constexpr std::uint32_t kUsedWords = kRowWords;
     for (std::int32_t bz = 0; bz < kBlocks; ++bz) {
       for (std::int32_t by = 0; by < kBlocks; ++by) {
         std::uint64_t* rows[kBlockEdge][kBlockEdge];

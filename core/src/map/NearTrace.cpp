@@ -34,6 +34,9 @@ __attribute__((target("avx2,bmi2"))) void traceNearInLanesAvx2(LaneFeeder& feede
   const __m256i guards = _mm256_set1_epi64x(kFieldGuards);
   const __m256i zero = _mm256_setzero_si256();
   const __m256i scratch_bit = _mm256_set1_epi64x(std::int64_t(NearFieldMarks::kScratchWord) * 64);
+  const __m256i low8 = _mm256_set1_epi64x(0xff);
+  const __m256i mid8 = _mm256_set1_epi64x(0xff00);
+  const __m256i high8 = _mm256_set1_epi64x(0xff0000);
   alignas(32) std::int64_t word_index[kLanes];
   alignas(32) std::int64_t left[kLanes];
 
@@ -76,7 +79,12 @@ __attribute__((target("avx2,bmi2"))) void traceNearInLanesAvx2(LaneFeeder& feede
       visited = _mm256_sub_epi64(visited, visit);
       const __m256i inside = _mm256_cmpeq_epi64(_mm256_and_si256(key, guards), zero);
       const __m256i mark = _mm256_and_si256(visit, inside);
-      const __m256i bit_number = _mm256_xor_si256(key, mirror);
+      // The cell's coordinates, 9 bits apart, packed 8 bits apart (NearFieldMarks::bitOf).
+      const __m256i coords = _mm256_xor_si256(key, mirror);
+      const __m256i bit_number =
+          _mm256_or_si256(_mm256_or_si256(_mm256_and_si256(coords, low8),
+                                          _mm256_and_si256(_mm256_srli_epi64(coords, 1), mid8)),
+                          _mm256_and_si256(_mm256_srli_epi64(coords, 2), high8));
       _mm256_store_si256(reinterpret_cast<__m256i*>(word_index),
                          _mm256_blendv_epi8(scratch_bit, bit_number, mark));
       asm volatile("" ::: "memory");
@@ -111,7 +119,8 @@ __attribute__((target("avx2,bmi2"))) void traceNearInLanesAvx2(LaneFeeder& feede
 /// The near pass in the eight lanes of AVX-512 registers, as traceNearInLanesAvx2 with the
 /// axis choice and the lane states in mask registers: the chosen axis' t and key are masked
 /// adds, so an axis not stepped is left as it is, as in OctoMap's loop.
-__attribute__((target("avx512f,avx512dq,bmi2"))) void traceNearInLanesAvx512(LaneFeeder& feeder) {
+__attribute__((target("avx512f,avx512dq,avx512vbmi,bmi2"))) void traceNearInLanesAvx512(
+    LaneFeeder& feeder) {
   constexpr int kWide = kMaxLanes;
   const std::vector<NearRay>& queue = feeder.queueNearRays(kWide);
   std::size_t head = 0;
@@ -134,6 +143,7 @@ __attribute__((target("avx512f,avx512dq,bmi2"))) void traceNearInLanesAvx512(Lan
   const __m512i guards = _mm512_set1_epi64(kFieldGuards);
   // The bit number of lanes that mark nothing: the scratch word's first bit.
   const __m512i scratch_bit = _mm512_set1_epi64(std::int64_t(NearFieldMarks::kScratchWord) * 64);
+  const __m512i pack_bytes = _mm512_set1_epi64(0x2020202020120900);
   alignas(64) std::int64_t bit_numbers[kWide];
 
   for (;;) {
@@ -172,7 +182,10 @@ __attribute__((target("avx512f,avx512dq,bmi2"))) void traceNearInLanesAvx512(Lan
       visit = _kandn_mask8(done, active);
       visited += static_cast<std::size_t>(__builtin_popcount(_cvtmask8_u32(visit)));
       const __mmask8 mark = _kand_mask8(visit, _mm512_testn_epi64_mask(key, guards));
-      const __m512i bit_number = _mm512_xor_si512(key, mirror);
+      // The cell's coordinates, 9 bits apart, packed 8 bits apart (NearFieldMarks::bitOf) by
+      // one byte shuffle: bytes 0-2 take the bits from 0, 9 and 18, the others zeros.
+      const __m512i bit_number =
+          _mm512_multishift_epi64_epi8(pack_bytes, _mm512_xor_si512(key, mirror));
       _mm512_store_si512(bit_numbers, _mm512_mask_blend_epi64(mark, scratch_bit, bit_number));
       // The bit numbers are read back from memory and split into word and bit by scalar
       // shifts: left to itself, GCC takes the word indices and bits out of two vectors with 32
