@@ -68,12 +68,15 @@ IntegrationStats VoxelGrid::integrateCrisp(const Cloud& cloud, int stop) {
   // Thread t applies its share of the sweep's blocks (forEachAppliedBlock).
   detail::runParallel(threads, [&](int t) {
     detail::CellArrayPool& pool = *pools_->pools[t];
+    // Counted locally: hit_cells and free_cells hold all threads' counts in one cache line.
+    std::size_t hit_count = 0;
+    std::size_t free_count = 0;
     detail::forEachAppliedBlock(parts, t, threads, [&](detail::MarkBlock& mark) {
       BlockMask touched = mark.miss;
       touched.unite(mark.hit);
       const int hits = mark.hit.count();
-      hit_cells[t] += hits;
-      free_cells[t] += touched.count() - hits;
+      hit_count += hits;
+      free_count += touched.count() - hits;
       const BlockMask& hit = mark.hit;
       blocks_[mark.grid_index].update(touched, pool, [&](int offset, float l) {
         // OctoMap's updateNodeLogOdds: add, then clamp.
@@ -85,6 +88,8 @@ IntegrationStats VoxelGrid::integrateCrisp(const Cloud& cloud, int stop) {
         return l;
       });
     });
+    hit_cells[t] = hit_count;
+    free_cells[t] = free_count;
   });
   for (int t = 0; t < threads; ++t) {
     stats.hit_cells += hit_cells[t];

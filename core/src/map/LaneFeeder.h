@@ -89,6 +89,13 @@ class LaneFeeder {
       out_[l] = far_[l].data();
     }
   }
+  /// Adds the chunk's ray steps and skipped rays to the thread's counts.
+  ~LaneFeeder() {
+    steps_ += counted_steps_;
+    skipped_ += counted_skipped_;
+  }
+  LaneFeeder(const LaneFeeder&) = delete;
+  LaneFeeder& operator=(const LaneFeeder&) = delete;
 
   /// Starts every job's DDA (one loop, so the divisions of consecutive rays overlap) and visits
   /// each started ray's first cell; the rays then wait for a lane.
@@ -112,12 +119,12 @@ class LaneFeeder {
               ? started_lanes[lane]
               : startDda(job.origin, job.end, resolution_, inv_resolution_, job.stop, s);
       if (started < 0) {
-        ++skipped_;
+        ++counted_skipped_;
         continue;
       }
       if (started == 0)
         continue;
-      ++steps_;
+      ++counted_steps_;
       if (!cursor_.mark(s.key))
         markFarCells(&s.key, 1, marks_);
       rays_.push_back({s.t_max[0], s.t_max[1], s.t_max[2], s.t_delta[0], s.t_delta[1], s.t_delta[2],
@@ -317,7 +324,7 @@ class LaneFeeder {
   }
 
   /// Adds cells visited in the lanes.
-  void addSteps(std::size_t visited) { steps_ += visited; }
+  void addSteps(std::size_t visited) { counted_steps_ += visited; }
 
  private:
   static constexpr std::size_t kNoRay = ~std::size_t(0);
@@ -363,6 +370,11 @@ class LaneFeeder {
   SweepMarks& marks_;
   std::size_t& steps_;
   std::size_t& skipped_;
+  /// The counts of this chunk, added to steps_ and skipped_ at the end: those are elements of
+  /// one vector per thread, so counting into them ray by ray made two threads write one cache
+  /// line all the time.
+  std::size_t counted_steps_ = 0;
+  std::size_t counted_skipped_ = 0;
   /// Lane l's part of rays_: [next_[l], last_[l]).
   std::size_t next_[kMaxLanes] = {};
   std::size_t last_[kMaxLanes] = {};
