@@ -141,9 +141,6 @@ class LaneFeeder {
   /// near pass may trace them.
   bool allCrisp() const { return all_crisp_; }
 
-  /// Splits the started rays into `lanes` parts (as many as the loop that takes them has lanes).
-  void useLanes(int lanes) { splitIntoParts(lanes); }
-
   /// Makes the rays the near pass handed on the rays to trace.
   void beginFarPass() {
     rays_.swap(far_rays_);
@@ -151,26 +148,15 @@ class LaneFeeder {
     splitIntoParts(kLanes);
   }
 
-  /// As refill, for the near pass: a ray that starts outside the cube is handed on at once.
+  /// Puts the next ray of the near pass's queue (queueNearRays) in lane l, or makes the lane
+  /// inactive when the queue is used up.
   template <int N>
-  void refillNear(NearLanes<N>& lanes, int l) {
-    for (;;) {
-      const std::size_t i = takeRay(l);
-      if (i == kNoRay) {
-        lanes.active[l] = 0;
-        return;
-      }
-      NearRay r;
-      if (nearRayOf(i, r)) {
-        putNearRay(lanes, l, r);
-        return;
-      }
+  void takeNearRay(NearLanes<N>& lanes, int l) {
+    if (near_next_ == near_rays_.size()) {
+      lanes.active[l] = 0;
+      return;
     }
-  }
-
-  /// Puts `r` in lane l.
-  template <int N>
-  static void putNearRay(NearLanes<N>& lanes, int l, const NearRay& r) {
+    const NearRay& r = near_rays_[near_next_++];
     lanes.tx[l] = r.tx;
     lanes.ty[l] = r.ty;
     lanes.tz[l] = r.tz;
@@ -185,14 +171,16 @@ class LaneFeeder {
     lanes.ray[l] = r.ray;
   }
 
-  /// The started rays in the near pass's form, in a queue (near_rays of the buffers), taken
-  /// from `parts` parts of the chunk in turn, so that lanes refilled at about the same time get
-  /// rays from different parts (neighbouring beams mark the same bitmap words); rays that start
-  /// outside the cube are handed on at once. Converting them in one loop beforehand is cheaper
-  /// than converting each as its lane takes it.
-  const std::vector<NearRay>& queueNearRays(int parts) {
+  /// Puts the started rays, in the near pass's form, in its queue (near_rays of the buffers),
+  /// taken from `parts` parts of the chunk in turn (as many as the pass has lanes), so that
+  /// lanes refilled at about the same time get rays from different parts (neighbouring beams
+  /// mark the same bitmap words); rays that start outside the cube are handed on at once.
+  /// Converting them in one loop beforehand is cheaper than converting each as its lane takes
+  /// it.
+  void queueNearRays(int parts) {
     splitIntoParts(parts);
     near_rays_.clear();
+    near_next_ = 0;
     for (bool any = true; any;) {
       any = false;
       for (int p = 0; p < parts; ++p) {
@@ -204,7 +192,6 @@ class LaneFeeder {
           near_rays_.push_back(r);
       }
     }
-    return near_rays_;
   }
 
   /// Started ray i in the near pass's form; false (and handed on to the far pass) when it
@@ -362,6 +349,8 @@ class LaneFeeder {
 
   std::vector<LaneRay>& rays_;
   std::vector<NearRay>& near_rays_;
+  /// The next ray of near_rays_ to put in a lane.
+  std::size_t near_next_ = 0;
   std::vector<LaneRay>& far_rays_;
   std::vector<VoxelKey>* far_;
   double resolution_;

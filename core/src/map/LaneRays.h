@@ -38,7 +38,7 @@ struct NearRay {
 /// of that).
 struct LaneBuffers {
   std::vector<LaneRay> rays;
-  /// The eight-lane near pass's queue of rays, as LaneFeeder::queueNearRays leaves it.
+  /// The near pass's queue of rays, as LaneFeeder::queueNearRays leaves it.
   std::vector<NearRay> near_rays;
   /// The rays the near pass handed on (they left the cube, or started outside it).
   std::vector<LaneRay> far_rays;

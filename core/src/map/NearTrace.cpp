@@ -18,9 +18,9 @@ namespace pvgrid::detail {
 /// on (LaneFeeder::handOn) to traceInLanesAvx2, which marks the far cells.
 __attribute__((target("avx2,bmi2"))) void traceNearInLanesAvx2(LaneFeeder& feeder) {
   alignas(64) NearLanes<kLanes> lanes = {};
-  feeder.useLanes(kLanes);
+  feeder.queueNearRays(kLanes);
   for (int l = 0; l < kLanes; ++l)
-    feeder.refillNear(lanes, l);
+    feeder.takeNearRay(lanes, l);
   // Cells visited, summed per lane over all its rays (less the hand-ons that found the end).
   __m256i visited = _mm256_setzero_si256();
   std::size_t not_visited = 0;
@@ -104,7 +104,7 @@ __attribute__((target("avx2,bmi2"))) void traceNearInLanesAvx2(LaneFeeder& feede
       const int l = __builtin_ctz(static_cast<unsigned>(ended));
       if (left[l] != 0 && !feeder.handOn(lanes, l))
         ++not_visited;
-      feeder.refillNear(lanes, l);
+      feeder.takeNearRay(lanes, l);
     }
   }
   alignas(32) std::int64_t counts[kLanes];
@@ -122,18 +122,10 @@ __attribute__((target("avx2,bmi2"))) void traceNearInLanesAvx2(LaneFeeder& feede
 __attribute__((target("avx512f,avx512dq,avx512vbmi,bmi2"))) void traceNearInLanesAvx512(
     LaneFeeder& feeder) {
   constexpr int kWide = kMaxLanes;
-  const std::vector<NearRay>& queue = feeder.queueNearRays(kWide);
-  std::size_t head = 0;
   alignas(64) NearLanes<kWide> lanes = {};
-  // Lane l takes the next ray of the queue, or becomes inactive when none is left.
-  const auto refill = [&](int l) {
-    if (head == queue.size())
-      lanes.active[l] = 0;
-    else
-      LaneFeeder::putNearRay(lanes, l, queue[head++]);
-  };
+  feeder.queueNearRays(kWide);
   for (int l = 0; l < kWide; ++l)
-    refill(l);
+    feeder.takeNearRay(lanes, l);
   std::size_t visited = 0;
 
   std::uint64_t* const words = feeder.words();
@@ -205,7 +197,7 @@ __attribute__((target("avx512f,avx512dq,avx512vbmi,bmi2"))) void traceNearInLane
       const int l = __builtin_ctz(e);
       if (((_cvtmask8_u32(visit) >> l) & 1u) != 0 && !feeder.handOn(lanes, l))
         --visited;
-      refill(l);
+      feeder.takeNearRay(lanes, l);
     }
   }
   feeder.addSteps(visited);
