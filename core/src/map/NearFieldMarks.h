@@ -59,19 +59,6 @@ class NearFieldMarks {
     base_cell_ = {base_.x * kBlockEdge, base_.y * kBlockEdge, base_.z * kBlockEdge};
   }
 
-  /// Sets the miss bit of `key` when it lies in the cube; false (nothing done) otherwise.
-  bool mark(const VoxelKey& key) {
-    dirty_ = true;
-    const std::uint32_t ux = static_cast<std::uint32_t>(key.x - base_cell_.x);
-    const std::uint32_t uy = static_cast<std::uint32_t>(key.y - base_cell_.y);
-    const std::uint32_t uz = static_cast<std::uint32_t>(key.z - base_cell_.z);
-    if ((ux | uy | uz) >= kCells)
-      return false;
-    const std::uint32_t bit = bitOf(ux, uy, uz);
-    words_.data()[bit >> 6] |= std::uint64_t(1) << (bit & 63);
-    return true;
-  }
-
   /// The cube's placement and bitmap as a value for the DDA loop: its fields live in registers
   /// (a VoxelKey stored elsewhere in the loop could alias the members, forcing reloads).
   struct Cursor {
@@ -79,7 +66,7 @@ class NearFieldMarks {
     VoxelKey base_cell;
     /// The bitmap.
     std::uint64_t* words;
-    /// As NearFieldMarks::mark.
+    /// Sets the miss bit of `key` when it lies in the cube; false (nothing done) otherwise.
     bool mark(const VoxelKey& key) const {
       const std::uint32_t ux = static_cast<std::uint32_t>(key.x - base_cell.x);
       const std::uint32_t uy = static_cast<std::uint32_t>(key.y - base_cell.y);
@@ -151,7 +138,7 @@ class NearFieldMarks {
   BlockKey base_;
   VoxelKey base_cell_;
   ZeroedPages words_;
-  /// True from the first mark until the cube is flushed (the bitmap may hold marks).
+  /// True from the first cursor() until the cube is flushed (the bitmap may hold marks).
   bool dirty_ = false;
 };
 
