@@ -152,24 +152,29 @@ class LaneFeeder {
   /// inactive when the queue is used up.
   template <int N>
   void takeNearRay(NearLanes<N>& lanes, int l) {
-    if (near_next_ == near_rays_.size()) {
+    if (near_next_ == near_rays_.size) {
       lanes.active[l] = 0;
       return;
     }
-    const NearRay& r = near_rays_[near_next_++];
-    lanes.tx[l] = r.tx;
-    lanes.ty[l] = r.ty;
-    lanes.tz[l] = r.tz;
-    lanes.dx[l] = r.dx;
-    lanes.dy[l] = r.dy;
-    lanes.dz[l] = r.dz;
-    lanes.length[l] = r.length;
-    lanes.key[l] = r.key;
-    lanes.end[l] = r.end;
-    lanes.mirror[l] = r.mirror;
+    const std::size_t i = near_next_++;
+    const NearQueue& q = near_rays_;
+    lanes.tx[l] = q.tx[i];
+    lanes.ty[l] = q.ty[i];
+    lanes.tz[l] = q.tz[i];
+    lanes.dx[l] = q.dx[i];
+    lanes.dy[l] = q.dy[i];
+    lanes.dz[l] = q.dz[i];
+    lanes.length[l] = q.length[i];
+    lanes.key[l] = q.key[i];
+    lanes.end[l] = q.end[i];
+    lanes.mirror[l] = q.mirror[i];
     lanes.active[l] = -1;
-    lanes.ray[l] = r.ray;
+    lanes.ray[l] = q.ray[i];
   }
+
+  /// The near pass's queue, as queueNearRays leaves it (for a pass that takes rays from it
+  /// itself).
+  const NearQueue& nearQueue() const { return near_rays_; }
 
   /// Puts the started rays, in the near pass's form, in its queue (near_rays of the buffers),
   /// taken from `parts` parts of the chunk in turn (as many as the pass has lanes), so that
@@ -179,7 +184,7 @@ class LaneFeeder {
   /// it.
   void queueNearRays(int parts) {
     splitIntoParts(parts);
-    near_rays_.clear();
+    near_rays_.reset(rays_.size());
     near_next_ = 0;
     for (bool any = true; any;) {
       any = false;
@@ -187,20 +192,18 @@ class LaneFeeder {
         if (next_[p] == last_[p])
           continue;
         any = true;
-        NearRay r;
-        if (nearRayOf(next_[p]++, r))
-          near_rays_.push_back(r);
+        queueNearRay(next_[p]++);
       }
     }
   }
 
-  /// Started ray i in the near pass's form; false (and handed on to the far pass) when it
-  /// starts outside the cube.
-  bool nearRayOf(std::size_t i, NearRay& out) {
+  /// Puts started ray i in the near pass's queue in its form, or hands it on to the far pass
+  /// when it starts outside the cube.
+  void queueNearRay(std::size_t i) {
     const LaneRay& r = rays_[i];
     if (((r.kx | r.ky | r.kz) & ~kLastCell) != 0) {
       far_rays_.push_back(r);
-      return false;
+      return;
     }
     const std::int64_t mx = r.sx < 0 ? kLastCell : 0;
     const std::int64_t my = r.sy < 0 ? kLastCell : 0;
@@ -208,18 +211,19 @@ class LaneFeeder {
     const std::int64_t ex = r.sx < 0 ? kLastCell - r.ex : r.ex;
     const std::int64_t ey = r.sy < 0 ? kLastCell - r.ey : r.ey;
     const std::int64_t ez = r.sz < 0 ? kLastCell - r.ez : r.ez;
-    out = {r.tx,
-           r.ty,
-           r.tz,
-           r.dx,
-           r.dy,
-           r.dz,
-           r.length,
-           pack(r.kx ^ mx, r.ky ^ my, r.kz ^ mz),
-           ((ex | ey | ez) & ~kLastCell) == 0 ? pack(ex, ey, ez) : -1,
-           pack(mx, my, mz),
-           std::int64_t(i)};
-    return true;
+    NearQueue& q = near_rays_;
+    const std::size_t n = q.size++;
+    q.tx[n] = r.tx;
+    q.ty[n] = r.ty;
+    q.tz[n] = r.tz;
+    q.dx[n] = r.dx;
+    q.dy[n] = r.dy;
+    q.dz[n] = r.dz;
+    q.length[n] = r.length;
+    q.key[n] = pack(r.kx ^ mx, r.ky ^ my, r.kz ^ mz);
+    q.end[n] = ((ex | ey | ez) & ~kLastCell) == 0 ? pack(ex, ey, ez) : -1;
+    q.mirror[n] = pack(mx, my, mz);
+    q.ray[n] = std::int64_t(i);
   }
 
   /// Lane l's ray has stepped out of the cube (its state is the one after the step): unless
@@ -348,7 +352,7 @@ class LaneFeeder {
   }
 
   std::vector<LaneRay>& rays_;
-  std::vector<NearRay>& near_rays_;
+  NearQueue& near_rays_;
   /// The next ray of near_rays_ to put in a lane.
   std::size_t near_next_ = 0;
   std::vector<LaneRay>& far_rays_;

@@ -25,11 +25,26 @@ struct LaneRay {
   std::size_t bound;
 };
 
-/// A started ray in the near pass's form (NearLanes: key packed and mirrored; `ray` is its
-/// index among the LaneFeeder's started rays).
-struct NearRay {
-  double tx, ty, tz, dx, dy, dz, length;
-  std::int64_t key, end, mirror, ray;
+/// The near pass's queue of started rays, field by field (NearLanes' form: keys packed and
+/// mirrored; `ray` is a ray's index among the LaneFeeder's started rays), so that the AVX-512
+/// pass fills all its ended lanes at once with one expanding load per field.
+struct NearQueue {
+  std::vector<double> tx, ty, tz, dx, dy, dz, length;
+  std::vector<std::int64_t> key, end, mirror, ray;
+  /// Rays queued.
+  std::size_t size = 0;
+
+  /// Makes room for n rays (and a lane group of padding) and empties the queue.
+  void reset(std::size_t n) {
+    const std::size_t capacity = n + kMaxLanes;
+    if (tx.size() < capacity) {
+      for (std::vector<double>* v : {&tx, &ty, &tz, &dx, &dy, &dz, &length})
+        v->resize(capacity);
+      for (std::vector<std::int64_t>* v : {&key, &end, &mirror, &ray})
+        v->resize(capacity);
+    }
+    size = 0;
+  }
 };
 
 /// The buffers of LaneFeeder (the scalar loop uses far[0]), one per worker thread, kept from
@@ -39,7 +54,7 @@ struct NearRay {
 struct LaneBuffers {
   std::vector<LaneRay> rays;
   /// The near pass's queue of rays, as LaneFeeder::queueNearRays leaves it.
-  std::vector<NearRay> near_rays;
+  NearQueue near_rays;
   /// The rays the near pass handed on (they left the cube, or started outside it).
   std::vector<LaneRay> far_rays;
   std::vector<VoxelKey> far[kLanes];

@@ -116,19 +116,27 @@ __attribute__((target("avx2,bmi2"))) void traceNearInLanesAvx2(LaneFeeder& feede
 // -Wmaybe-uninitialized reports at every use.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-/// The near pass in the eight lanes of AVX-512 registers, as traceNearInLanesAvx2 with the
-/// axis choice and the lane states in mask registers: the chosen axis' t and key are masked
-/// adds, so an axis not stepped is left as it is, as in OctoMap's loop.
-__attribute__((target("avx512f,avx512dq,avx512vbmi,bmi2"))) void traceNearInLanesAvx512(
-    LaneFeeder& feeder) {
-  constexpr int kWide = kMaxLanes;
-  alignas(64) NearLanes<kWide> lanes = {};
-  feeder.queueNearRays(kWide);
-  for (int l = 0; l < kWide; ++l)
-    feeder.takeNearRay(lanes, l);
-  std::size_t visited = 0;
+namespace {
 
-  std::uint64_t* const words = feeder.words();
+/// The eight lanes of the AVX-512 near pass between two hand-ons: their rays, which of them
+/// hold a ray, which ended (to be filled) and which visited their last cell.
+struct WideNearState {
+  NearLanes<kMaxLanes> lanes;
+  __mmask8 active = 0;
+  __mmask8 ended = 0xff;
+  __mmask8 visit = 0;
+  /// The next ray of the queue, and the cells visited so far.
+  std::size_t next = 0;
+  std::size_t visited = 0;
+};
+
+/// Runs the lanes of `state` (filling ended lanes from `queue`) until a ray steps out of the
+/// cube or the queue and lanes are used up. The lanes stay in registers from ray to ray: ended
+/// lanes are filled by one expanding load per field. Nothing here calls a function, so GCC
+/// keeps the lanes in registers (with a call in the loop, it kept them in memory).
+__attribute__((target("avx512f,avx512dq,avx512vbmi,bmi2"))) void runWideNearLanes(
+    const NearQueue& queue, std::uint64_t* const words, WideNearState& state) {
+  constexpr int kWide = kMaxLanes;
   const __m512i one = _mm512_set1_epi64(1);
   const __m512i step_y = _mm512_set1_epi64(std::int64_t(1) << kAxisBits);
   const __m512i step_z = _mm512_set1_epi64(std::int64_t(1) << (2 * kAxisBits));
@@ -138,23 +146,48 @@ __attribute__((target("avx512f,avx512dq,avx512vbmi,bmi2"))) void traceNearInLane
   const __m512i pack_bytes = _mm512_set1_epi64(0x2020202020120900);
   alignas(64) std::int64_t bit_numbers[kWide];
 
+  NearLanes<kWide>& lanes = state.lanes;
+  __m512d tx = _mm512_load_pd(lanes.tx);
+  __m512d ty = _mm512_load_pd(lanes.ty);
+  __m512d tz = _mm512_load_pd(lanes.tz);
+  __m512d dx = _mm512_load_pd(lanes.dx);
+  __m512d dy = _mm512_load_pd(lanes.dy);
+  __m512d dz = _mm512_load_pd(lanes.dz);
+  __m512d length = _mm512_load_pd(lanes.length);
+  __m512i key = _mm512_load_si512(lanes.key);
+  __m512i end = _mm512_load_si512(lanes.end);
+  __m512i mirror = _mm512_load_si512(lanes.mirror);
+  __m512i ray = _mm512_load_si512(lanes.ray);
+  __mmask8 active = state.active;
+  __mmask8 ended = state.ended;
+  __mmask8 visit = 0;
+  std::size_t next = state.next;
+  std::size_t visited = state.visited;
   for (;;) {
-    __m512d tx = _mm512_load_pd(lanes.tx);
-    __m512d ty = _mm512_load_pd(lanes.ty);
-    __m512d tz = _mm512_load_pd(lanes.tz);
-    const __m512d dx = _mm512_load_pd(lanes.dx);
-    const __m512d dy = _mm512_load_pd(lanes.dy);
-    const __m512d dz = _mm512_load_pd(lanes.dz);
-    const __m512d length = _mm512_load_pd(lanes.length);
-    __m512i key = _mm512_load_si512(lanes.key);
-    const __m512i end = _mm512_load_si512(lanes.end);
-    const __m512i mirror = _mm512_load_si512(lanes.mirror);
-    const __mmask8 active =
-        _mm512_test_epi64_mask(_mm512_load_si512(lanes.active), _mm512_load_si512(lanes.active));
+    // The ended lanes take the next rays of the queue, in lane order (as many as are left).
+    const std::size_t wanted = std::size_t(__builtin_popcount(_cvtmask8_u32(ended)));
+    const std::size_t left_in_queue = queue.size - next;
+    const __mmask8 fill =
+        wanted <= left_in_queue
+            ? ended
+            : _cvtu32_mask8(_pdep_u32((1u << left_in_queue) - 1u, _cvtmask8_u32(ended)));
+    tx = _mm512_mask_expandloadu_pd(tx, fill, queue.tx.data() + next);
+    ty = _mm512_mask_expandloadu_pd(ty, fill, queue.ty.data() + next);
+    tz = _mm512_mask_expandloadu_pd(tz, fill, queue.tz.data() + next);
+    dx = _mm512_mask_expandloadu_pd(dx, fill, queue.dx.data() + next);
+    dy = _mm512_mask_expandloadu_pd(dy, fill, queue.dy.data() + next);
+    dz = _mm512_mask_expandloadu_pd(dz, fill, queue.dz.data() + next);
+    length = _mm512_mask_expandloadu_pd(length, fill, queue.length.data() + next);
+    key = _mm512_mask_expandloadu_epi64(key, fill, queue.key.data() + next);
+    end = _mm512_mask_expandloadu_epi64(end, fill, queue.end.data() + next);
+    mirror = _mm512_mask_expandloadu_epi64(mirror, fill, queue.mirror.data() + next);
+    ray = _mm512_mask_expandloadu_epi64(ray, fill, queue.ray.data() + next);
+    next += std::size_t(__builtin_popcount(_cvtmask8_u32(fill)));
+    active = _kor_mask8(_kandn_mask8(ended, active), fill);
     if (active == 0)
       break;
-    __mmask8 ended = 0;
-    __mmask8 visit = 0;
+
+    ended = 0;
     while (ended == 0) {
       const __mmask8 x_before_y = _mm512_cmp_pd_mask(tx, ty, _CMP_LT_OQ);
       const __mmask8 x_before_z = _mm512_cmp_pd_mask(tx, tz, _CMP_LT_OQ);
@@ -189,18 +222,47 @@ __attribute__((target("avx512f,avx512dq,avx512vbmi,bmi2"))) void traceNearInLane
       }
       ended = _kandn_mask8(mark, active);
     }
-    _mm512_store_pd(lanes.tx, tx);
-    _mm512_store_pd(lanes.ty, ty);
-    _mm512_store_pd(lanes.tz, tz);
-    _mm512_store_si512(lanes.key, key);
-    for (unsigned e = _cvtmask8_u32(ended); e != 0; e &= e - 1) {
-      const int l = __builtin_ctz(e);
-      if (((_cvtmask8_u32(visit) >> l) & 1u) != 0 && !feeder.handOn(lanes, l))
-        --visited;
-      feeder.takeNearRay(lanes, l);
+    // A lane that stepped out of the cube visits the cell outside: it is handed on.
+    if (_kand_mask8(ended, visit) != 0)
+      break;
+  }
+  _mm512_store_pd(lanes.tx, tx);
+  _mm512_store_pd(lanes.ty, ty);
+  _mm512_store_pd(lanes.tz, tz);
+  _mm512_store_pd(lanes.dx, dx);
+  _mm512_store_pd(lanes.dy, dy);
+  _mm512_store_pd(lanes.dz, dz);
+  _mm512_store_pd(lanes.length, length);
+  _mm512_store_si512(lanes.key, key);
+  _mm512_store_si512(lanes.end, end);
+  _mm512_store_si512(lanes.mirror, mirror);
+  _mm512_store_si512(lanes.ray, ray);
+  state.active = active;
+  state.ended = ended;
+  state.visit = visit;
+  state.next = next;
+  state.visited = visited;
+}
+
+}  // namespace
+
+/// The near pass in the eight lanes of AVX-512 registers, as traceNearInLanesAvx2 with the
+/// axis choice and the lane states in mask registers: the chosen axis' t and key are masked
+/// adds, so an axis not stepped is left as it is, as in OctoMap's loop. The lanes run in
+/// runWideNearLanes until a ray steps out of the cube (rare in a room), which is handed on here.
+void traceNearInLanesAvx512(LaneFeeder& feeder) {
+  feeder.queueNearRays(kMaxLanes);
+  alignas(64) WideNearState state;
+  for (;;) {
+    runWideNearLanes(feeder.nearQueue(), feeder.words(), state);
+    if (state.active == 0)
+      break;
+    for (unsigned e = state.ended & state.visit; e != 0; e &= e - 1) {
+      if (!feeder.handOn(state.lanes, __builtin_ctz(e)))
+        --state.visited;
     }
   }
-  feeder.addSteps(visited);
+  feeder.addSteps(state.visited);
 }
 #pragma GCC diagnostic pop
 
