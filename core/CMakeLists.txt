@@ -50,6 +50,7 @@ add_library(pvgrid_core
   src/map/BatchTrace.cpp
   src/map/LaneFeeder.cpp
   src/map/NearTrace.cpp
+  src/map/NearStart.cpp
   src/map/Block.cpp
   src/map/CellHistory.cpp
   src/map/Coarsen.cpp

@@ -213,13 +213,16 @@ void traceAndMarkAll(const std::vector<TraceJob>& jobs, double resolution, doubl
 #if PVGRID_LANES
   if (batchTraceUsesLanes()) {
     LaneFeeder feeder(lanes, resolution, inv_resolution, near, marks, steps, skipped);
-    feeder.start(jobs);
-    if (feeder.allCrisp()) {
-      if (nearPassUsesAvx512())
-        traceNearInLanesAvx512(feeder);
-      else
-        traceNearInLanesAvx2(feeder);
+    if (nearPassUsesAvx512() && LaneFeeder::allCrisp(jobs)) {
+      feeder.startNearInLanesAvx512(jobs);
+      traceNearInLanesAvx512(feeder);
       feeder.beginFarPass();
+    } else {
+      feeder.start(jobs);
+      if (feeder.allCrisp()) {
+        traceNearInLanesAvx2(feeder);
+        feeder.beginFarPass();
+      }
     }
     traceInLanesAvx2(feeder);
     return;

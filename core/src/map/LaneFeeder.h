@@ -103,7 +103,6 @@ class LaneFeeder {
     rays_.clear();
     far_rays_.clear();
     all_crisp_ = true;
-    const VoxelKey& base = cursor_.base_cell;
     DdaStart starts[kLanes];
     int started_lanes[kLanes];
     for (std::size_t j = 0; j < jobs.size(); ++j) {
@@ -127,14 +126,24 @@ class LaneFeeder {
       ++counted_steps_;
       if (!cursor_.mark(s.key))
         markFarCells(&s.key, 1, marks_);
-      rays_.push_back({s.t_max[0], s.t_max[1], s.t_max[2], s.t_delta[0], s.t_delta[1], s.t_delta[2],
-                       s.length, job.stop, std::int64_t(s.key.x) - base.x,
-                       std::int64_t(s.key.y) - base.y, std::int64_t(s.key.z) - base.z, s.step[0],
-                       s.step[1], s.step[2], std::int64_t(s.key_end.x) - base.x,
-                       std::int64_t(s.key_end.y) - base.y, std::int64_t(s.key_end.z) - base.z,
-                       s.remaining, maxVisitedCells(s.key, s.key_end)});
+      rays_.push_back(laneRayOf(s, job.stop));
     }
     splitIntoParts(kLanes);
+  }
+
+  /// start() for crisp jobs (allCrisp(jobs)) on CPUs with AVX-512 F and DQ, eight rays at a
+  /// time, straight into the near pass's queue in its order (queueNearRays'), with the same
+  /// arithmetic as startDda in every lane; rays that start outside the cube wait for the far
+  /// pass. traceNearInLanesAvx512 then runs without queueNearRays (NearStart.cpp).
+  void startNearInLanesAvx512(const std::vector<TraceJob>& jobs);
+
+  /// True when no job has a stop distance (crisp rays: the near pass may trace them all).
+  static bool allCrisp(const std::vector<TraceJob>& jobs) {
+    for (const TraceJob& job : jobs) {
+      if (job.stop != std::numeric_limits<double>::infinity())
+        return false;
+    }
+    return true;
   }
 
   /// True when every started ray visits all its cells (no stop distance: crisp rays), so the
@@ -231,7 +240,8 @@ class LaneFeeder {
   /// the cell was visited.
   template <int N>
   bool handOn(const NearLanes<N>& lanes, int l) {
-    LaneRay r = rays_[std::size_t(lanes.ray[l])];
+    LaneRay r = jobs_ != nullptr ? laneRayOfJob(std::size_t(lanes.ray[l]))
+                                 : rays_[std::size_t(lanes.ray[l])];
     const std::int64_t key = lanes.key[l];
     const std::int64_t field = (std::int64_t(1) << kAxisBits) - 1;
     const std::int64_t x = key & field;
@@ -320,6 +330,38 @@ class LaneFeeder {
  private:
   static constexpr std::size_t kNoRay = ~std::size_t(0);
 
+  /// A started ray waiting for a lane, keys relative to the cube.
+  LaneRay laneRayOf(const DdaStart& s, double stop) const {
+    const VoxelKey& base = cursor_.base_cell;
+    return {s.t_max[0],
+            s.t_max[1],
+            s.t_max[2],
+            s.t_delta[0],
+            s.t_delta[1],
+            s.t_delta[2],
+            s.length,
+            stop,
+            std::int64_t(s.key.x) - base.x,
+            std::int64_t(s.key.y) - base.y,
+            std::int64_t(s.key.z) - base.z,
+            s.step[0],
+            s.step[1],
+            s.step[2],
+            std::int64_t(s.key_end.x) - base.x,
+            std::int64_t(s.key_end.y) - base.y,
+            std::int64_t(s.key_end.z) - base.z,
+            s.remaining,
+            maxVisitedCells(s.key, s.key_end)};
+  }
+
+  /// Job j of startNearInLanesAvx512's jobs as a started ray (it was started there).
+  LaneRay laneRayOfJob(std::size_t j) const {
+    const TraceJob& job = (*jobs_)[j];
+    DdaStart s{};
+    startDda(job.origin, job.end, resolution_, inv_resolution_, job.stop, s);
+    return laneRayOf(s, job.stop);
+  }
+
   static std::int64_t pack(std::int64_t x, std::int64_t y, std::int64_t z) {
     return x | (y << kAxisBits) | (z << (2 * kAxisBits));
   }
@@ -352,6 +394,9 @@ class LaneFeeder {
   }
 
   std::vector<LaneRay>& rays_;
+  /// The jobs when startNearInLanesAvx512 started them (the near queue's `ray` is then a job's
+  /// index), else null.
+  const std::vector<TraceJob>* jobs_ = nullptr;
   NearQueue& near_rays_;
   /// The next ray of near_rays_ to put in a lane.
   std::size_t near_next_ = 0;

@@ -250,8 +250,8 @@ __attribute__((target("avx512f,avx512dq,avx512vbmi,bmi2"))) void runWideNearLane
 /// axis choice and the lane states in mask registers: the chosen axis' t and key are masked
 /// adds, so an axis not stepped is left as it is, as in OctoMap's loop. The lanes run in
 /// runWideNearLanes until a ray steps out of the cube (rare in a room), which is handed on here.
+/// The queue is LaneFeeder::startNearInLanesAvx512's.
 void traceNearInLanesAvx512(LaneFeeder& feeder) {
-  feeder.queueNearRays(kMaxLanes);
   alignas(64) WideNearState state;
   for (;;) {
     runWideNearLanes(feeder.nearQueue(), feeder.words(), state);
