@@ -75,10 +75,14 @@ inline std::int32_t cellIndexOf(double coordinate, double inv_resolution) {
 
 /// Like cellIndexOf, but false (and `index` untouched) when outside the grid or not finite.
 inline bool cellIndexChecked(double coordinate, double inv_resolution, std::int32_t& index) {
-  const double scaled = std::floor(inv_resolution * coordinate);
-  if (!(scaled >= -kMaxCellIndex && scaled <= kMaxCellIndex))
+  // floor(x) lies in [-kMaxCellIndex, kMaxCellIndex] exactly when x lies in [-kMaxCellIndex,
+  // kMaxCellIndex + 1) (NaN fails); there, floor is truncation less one below zero. (Without
+  // SSE4.1, std::floor is a dozen instructions; this runs once per beam end.)
+  const double x = inv_resolution * coordinate;
+  if (!(x >= -kMaxCellIndex && x < kMaxCellIndex + 1.0))
     return false;
-  index = static_cast<std::int32_t>(scaled);
+  const std::int32_t truncated = static_cast<std::int32_t>(x);
+  index = truncated - static_cast<std::int32_t>(static_cast<double>(truncated) > x);
   return true;
 }
 
