@@ -8,7 +8,8 @@
 /// left by a masked add), _mm256_min_pd differs from std::min only for NaN (t is never NaN),
 /// and crisp rays compare t_entry with +infinity. A lane whose ray ends takes the next ray of
 /// the chunk. Crisp rays run first in the near pass (NearTrace.cpp) while they stay in the
-/// near-field cube; the rays it hands on, and rays with a stop distance, run in the general
+/// near-field cube (with AVX-512, started eight at a time straight into its queue:
+/// NearStart.cpp); the rays it hands on, and rays with a stop distance, run in the general
 /// loop here, which marks cells in the cube in its bitmap and keeps the others per lane, to mark
 /// them in the hashed blocks when the lane's buffer cannot hold the next ray's cells or the
 /// chunk ends. In the environment, PVGRID_SCALAR_DDA=1 selects the scalar loop and

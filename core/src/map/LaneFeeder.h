@@ -36,12 +36,13 @@ struct Lanes {
   alignas(32) std::int64_t remaining[kLanes], active[kLanes];
 };
 
-/// The rays in the lanes of the near pass (traceNearInLanesAvx2), spilled to memory when a lane
-/// changes ray. A key is packed and mirrored: x' | y' << 9 | z' << 18 relative to the cube's
-/// corner, an axis that steps down counted from 255 (x' = 255 - x), so that every step adds one
-/// to a field and a step out of the cube sets a field's ninth bit. `mirror` holds 255 in the
-/// fields counted down: key ^ mirror then holds the cell's coordinates x | y << 9 | z << 18
-/// while the cell lies in the cube (NearFieldMarks::bitOf packs them 8 bits apart).
+/// The rays in the lanes of the near pass, in memory: the four-lane pass (traceNearInLanesAvx2)
+/// spills them whenever a lane changes ray, the eight-lane one only to hand a ray on. A key is
+/// packed and mirrored: x' | y' << 9 | z' << 18 relative to the cube's corner, an axis that steps
+/// down counted from 255 (x' = 255 - x), so that every step adds one to a field and a step out of
+/// the cube sets a field's ninth bit. `mirror` holds 255 in the fields counted down: key ^ mirror
+/// then holds the cell's coordinates x | y << 9 | z << 18 while the cell lies in the cube
+/// (NearFieldMarks::bitOf packs them 8 bits apart).
 template <int N>
 struct NearLanes {
   alignas(64) double tx[N], ty[N], tz[N];
