@@ -40,6 +40,18 @@ void Block::makeRaw(detail::CellArrayPool& pool) {
   palette_size_ = 0;
 }
 
+void Block::storeCoded(const float* palette, int n_palette, const std::uint8_t* codes_out,
+                       const BlockMask& merged, int new_count, detail::CellArrayPool& pool) {
+  reserve(n_palette + (new_count + 3) / 4, 0, pool);
+  std::memcpy(data_, palette, sizeof(float) * static_cast<std::size_t>(n_palette));
+  palette_size_ = static_cast<std::uint8_t>(n_palette);
+  std::memcpy(reinterpret_cast<std::uint8_t*>(data_ + n_palette), codes_out,
+              static_cast<std::size_t>(new_count));
+  observed_ = merged;
+  count_ = static_cast<std::uint16_t>(new_count);
+  refreshPrefix();
+}
+
 void Block::refreshPrefix() {
   int sum = 0;
   for (int w = 0; w < kMaskWords; ++w) {

@@ -78,9 +78,9 @@ IntegrationStats VoxelGrid::integrateCrisp(const Cloud& cloud, int stop) {
       hit_count += hits;
       free_count += touched.count() - hits;
       const BlockMask& hit = mark.hit;
-      blocks_[mark.grid_index].update(touched, pool, [&](int offset, float l) {
+      blocks_[mark.grid_index].updateByClass(touched, hit, pool, [&](bool is_hit, float l) {
         // OctoMap's updateNodeLogOdds: add, then clamp.
-        l += hit.test(offset) ? l_hit : l_miss;
+        l += is_hit ? l_hit : l_miss;
         if (l < l_min)
           return l_min;
         if (l > l_max)

@@ -103,6 +103,15 @@ class Block {
   template <class Update>
   void update(const BlockMask& touched, detail::CellArrayPool& pool, Update&& update);
 
+  /// As update(), for an update that depends only on a cell's class (its bit in `classes`) and
+  /// its current log-odds: L' = update(classes.test(offset), L). In palette mode each distinct
+  /// (class, value) pair is computed and looked up in the palette once per block (crisp
+  /// integration: hit or miss, and a handful of values); the values and the palette are those
+  /// update() gives.
+  template <class Update>
+  void updateByClass(const BlockMask& touched, const BlockMask& classes,
+                     detail::CellArrayPool& pool, Update&& update);
+
  private:
   int rankOf(int offset) const {
     const int w = offset >> 6;
@@ -116,6 +125,22 @@ class Block {
   template <class Update>
   bool updateCoded(const BlockMask& touched, const BlockMask& merged, int new_count,
                    detail::CellArrayPool& pool, Update& update);
+  template <class Update>
+  bool updateCodedByClass(const BlockMask& touched, const BlockMask& classes,
+                          const BlockMask& merged, int new_count, detail::CellArrayPool& pool,
+                          Update& update);
+  /// Copies the palette (palette mode) to `palette`; its size.
+  int copyPalette(float* palette) const {
+    if (palette_size_ > 0)
+      std::memcpy(palette, data_, sizeof(float) * static_cast<std::size_t>(palette_size_));
+    return palette_size_;
+  }
+  /// Appends `after` to the palette unless it is there (compared by bits: the stored float is
+  /// exactly the computed one); its code, or -1 when the palette is full.
+  static int paletteCodeOf(float after, float* palette, int& n_palette);
+  /// Stores the codes and the palette of an update in palette mode.
+  void storeCoded(const float* palette, int n_palette, const std::uint8_t* codes_out,
+                  const BlockMask& merged, int new_count, detail::CellArrayPool& pool);
   template <class Update>
   void updateRaw(const BlockMask& touched, const BlockMask& merged, int new_count,
                  detail::CellArrayPool& pool, Update& update);
@@ -155,9 +180,7 @@ template <class Update>
 bool Block::updateCoded(const BlockMask& touched, const BlockMask& merged, int new_count,
                         detail::CellArrayPool& pool, Update& update) {
   float palette[256];
-  int n_palette = palette_size_;
-  if (n_palette > 0)
-    std::memcpy(palette, data_, sizeof(float) * static_cast<std::size_t>(n_palette));
+  int n_palette = copyPalette(palette);
   std::uint8_t codes_out[kBlockCells];
   const std::uint8_t* codes_in = n_palette > 0 ? codes() : nullptr;
   // Most updated cells of a block get the same few values: remember the last one's code.
@@ -180,35 +203,99 @@ bool Block::updateCoded(const BlockMask& touched, const BlockMask& merged, int n
       std::uint32_t after_bits;
       std::memcpy(&after_bits, &after, sizeof after_bits);
       if (after_bits != last_bits || last_code < 0) {
-        // Values are compared by their bits: the stored float is exactly the computed one.
-        last_code = -1;
-        for (int i = 0; i < n_palette; ++i) {
-          std::uint32_t entry;
-          std::memcpy(&entry, &palette[i], sizeof entry);
-          if (entry == after_bits) {
-            last_code = i;
-            break;
-          }
-        }
-        if (last_code < 0) {
-          if (n_palette == 255)
-            return false;
-          palette[n_palette] = after;
-          last_code = n_palette++;
-        }
+        last_code = paletteCodeOf(after, palette, n_palette);
+        if (last_code < 0)
+          return false;
         last_bits = after_bits;
       }
       codes_out[dst++] = static_cast<std::uint8_t>(last_code);
     }
   }
-  reserve(n_palette + (new_count + 3) / 4, 0, pool);
-  std::memcpy(data_, palette, sizeof(float) * static_cast<std::size_t>(n_palette));
-  palette_size_ = static_cast<std::uint8_t>(n_palette);
-  std::memcpy(reinterpret_cast<std::uint8_t*>(data_ + n_palette), codes_out,
-              static_cast<std::size_t>(new_count));
-  observed_ = merged;
-  count_ = static_cast<std::uint16_t>(new_count);
-  refreshPrefix();
+  storeCoded(palette, n_palette, codes_out, merged, new_count, pool);
+  return true;
+}
+
+template <class Update>
+void Block::updateByClass(const BlockMask& touched, const BlockMask& classes,
+                          detail::CellArrayPool& pool, Update&& update) {
+  BlockMask merged = observed_;
+  merged.unite(touched);
+  const int new_count = merged.count();
+  if (!raw_) {
+    if (updateCodedByClass(touched, classes, merged, new_count, pool, update))
+      return;
+    makeRaw(pool);  // more than 255 distinct values: nothing was changed, redo it raw
+  }
+  auto per_cell = [&](int offset, float l) { return update(classes.test(offset), l); };
+  updateRaw(touched, merged, new_count, pool, per_cell);
+}
+
+inline int Block::paletteCodeOf(float after, float* palette, int& n_palette) {
+  std::uint32_t after_bits;
+  std::memcpy(&after_bits, &after, sizeof after_bits);
+  for (int i = 0; i < n_palette; ++i) {
+    std::uint32_t entry;
+    std::memcpy(&entry, &palette[i], sizeof entry);
+    if (entry == after_bits)
+      return i;
+  }
+  if (n_palette == 255)
+    return -1;
+  palette[n_palette] = after;
+  return n_palette++;
+}
+
+template <class Update>
+bool Block::updateCodedByClass(const BlockMask& touched, const BlockMask& classes,
+                               const BlockMask& merged, int new_count, detail::CellArrayPool& pool,
+                               Update& update) {
+  float palette[256];
+  int n_palette = copyPalette(palette);
+  std::uint8_t codes_out[kBlockCells];
+  const std::uint8_t* codes_in = n_palette > 0 ? codes() : nullptr;
+  // The new code of each (class, old code) pair, -1 until first needed; old code 256 stands for
+  // an unknown cell (L = 0). Palette entries are added as the cells first need them, in offset
+  // order, so the palette is the one update() builds.
+  constexpr int kUnknown = 256;
+  std::int16_t new_code[2][kUnknown + 1];
+  std::memset(new_code, 0xff, sizeof new_code);
+  int src = 0;
+  int dst = 0;
+  for (int w = 0; w < kMaskWords; ++w) {
+    const std::uint64_t old_bits = observed_.words[w];
+    const std::uint64_t touched_bits = touched.words[w];
+    const std::uint64_t class_bits = classes.words[w];
+    if (touched_bits == 0) {
+      // No cell of these 64 is updated: their codes are copied as they are.
+      const int n = __builtin_popcountll(old_bits);
+      if (n > 0)
+        std::memcpy(codes_out + dst, codes_in + src, static_cast<std::size_t>(n));
+      src += n;
+      dst += n;
+      continue;
+    }
+    for (std::uint64_t bits = merged.words[w]; bits != 0; bits &= bits - 1) {
+      const int bit = __builtin_ctzll(bits);
+      const bool old = (old_bits >> bit) & 1u;
+      const int code = old ? codes_in[src] : kUnknown;
+      src += old;
+      if (!((touched_bits >> bit) & 1u)) {
+        codes_out[dst++] = static_cast<std::uint8_t>(code);
+        continue;
+      }
+      const int c = static_cast<int>((class_bits >> bit) & 1u);
+      int out = new_code[c][code];
+      if (out < 0) {
+        const float before = code == kUnknown ? 0.0f : palette[code];
+        out = paletteCodeOf(update(c != 0, before), palette, n_palette);
+        if (out < 0)
+          return false;
+        new_code[c][code] = static_cast<std::int16_t>(out);
+      }
+      codes_out[dst++] = static_cast<std::uint8_t>(out);
+    }
+  }
+  storeCoded(palette, n_palette, codes_out, merged, new_count, pool);
   return true;
 }
 
