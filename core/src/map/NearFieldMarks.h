@@ -68,9 +68,14 @@ class NearFieldMarks {
     std::uint64_t* words;
     /// Sets the miss bit of `key` when it lies in the cube; false (nothing done) otherwise.
     bool mark(const VoxelKey& key) const {
-      const std::uint32_t ux = static_cast<std::uint32_t>(key.x - base_cell.x);
-      const std::uint32_t uy = static_cast<std::uint32_t>(key.y - base_cell.y);
-      const std::uint32_t uz = static_cast<std::uint32_t>(key.z - base_cell.z);
+      // Differences taken unsigned: keys and the cube at opposite ends of the grid would
+      // overflow int32 (the wrapped value is out of the cube either way).
+      const std::uint32_t ux =
+          static_cast<std::uint32_t>(key.x) - static_cast<std::uint32_t>(base_cell.x);
+      const std::uint32_t uy =
+          static_cast<std::uint32_t>(key.y) - static_cast<std::uint32_t>(base_cell.y);
+      const std::uint32_t uz =
+          static_cast<std::uint32_t>(key.z) - static_cast<std::uint32_t>(base_cell.z);
       if ((ux | uy | uz) >= kCells)
         return false;
       const std::uint32_t bit = bitOf(ux, uy, uz);

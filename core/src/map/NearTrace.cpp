@@ -121,7 +121,8 @@ namespace {
 /// The eight lanes of the AVX-512 near pass between two hand-ons: their rays, which of them
 /// hold a ray, which ended (to be filled) and which visited their last cell.
 struct WideNearState {
-  NearLanes<kMaxLanes> lanes;
+  /// Zeroed, so lanes without a ray step on defined values.
+  NearLanes<kMaxLanes> lanes = {};
   __mmask8 active = 0;
   __mmask8 ended = 0xff;
   __mmask8 visit = 0;
