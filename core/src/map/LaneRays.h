@@ -53,7 +53,8 @@ struct NearQueue {
 /// of that).
 struct LaneBuffers {
   std::vector<LaneRay> rays;
-  /// The near pass's queue of rays, as LaneFeeder::queueNearRays leaves it.
+  /// The near pass's queue of rays, as LaneFeeder::queueNearRays (four-lane pass) or
+  /// LaneFeeder::startNearInLanesAvx512 (eight-lane pass) leaves it.
   NearQueue near_rays;
   /// The rays the near pass handed on (they left the cube, or started outside it).
   std::vector<LaneRay> far_rays;
