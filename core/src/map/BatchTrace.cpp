@@ -214,10 +214,7 @@ void traceAndMarkAll(const std::vector<TraceJob>& jobs, double resolution, doubl
 #if PVGRID_LANES
   if (batchTraceUsesLanes()) {
     LaneFeeder feeder(lanes, resolution, inv_resolution, near, marks, steps, skipped);
-    // (startNearInLanesAvx512 gathers the jobs with 32-bit float offsets: at most 2^28 jobs,
-    // far more than a chunk.)
-    if (nearPassUsesAvx512() && jobs.size() < (std::size_t(1) << 28) &&
-        LaneFeeder::allCrisp(jobs)) {
+    if (nearPassUsesAvx512() && LaneFeeder::allCrisp(jobs)) {
       feeder.startNearInLanesAvx512(jobs);
       traceNearInLanesAvx512(feeder);
       feeder.beginFarPass();

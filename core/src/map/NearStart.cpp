@@ -71,16 +71,16 @@ __attribute__((target("avx512f,avx512dq"))) void LaneFeeder::startNearInLanesAvx
     }
     const __mmask8 used = _cvtu32_mask8(lanes_used);
     const __m512i jobs_i = _mm512_load_si512(job_index);
-    const __m256i float_index =
-        _mm512_cvtepi64_epi32(_mm512_mullo_epi64(jobs_i, _mm512_set1_epi64(kFloatsPerJob)));
+    // Offsets in floats, 64-bit (any number of jobs).
+    const __m512i float_index = _mm512_mullo_epi64(jobs_i, _mm512_set1_epi64(kFloatsPerJob));
 
     __m256 o[3], d[3];
     __m512d key[3], key_end[3];
     __mmask8 in_grid = used;
     __mmask8 same_cell = used;
     for (int a = 0; a < 3; ++a) {
-      o[a] = _mm256_i32gather_ps(job_floats + a, float_index, 4);
-      const __m256 e = _mm256_i32gather_ps(job_floats + end_offset + a, float_index, 4);
+      o[a] = _mm512_i64gather_ps(float_index, job_floats + a, 4);
+      const __m256 e = _mm512_i64gather_ps(float_index, job_floats + end_offset + a, 4);
       d[a] = _mm256_sub_ps(e, o[a]);
       // cellIndexChecked: floor(inv_resolution * coordinate) within +-kMaxCellIndex (NaN fails).
       key[a] = _mm512_roundscale_pd(_mm512_mul_pd(inv, _mm512_cvtps_pd(o[a])),
