@@ -132,11 +132,7 @@ __attribute__((target("avx2,bmi2"))) void traceInLanesAvx2(LaneFeeder& feeder) {
           _mm256_or_si256(_mm256_or_si256(kx, _mm256_slli_epi64(ky, 8)), _mm256_slli_epi64(kz, 16));
       _mm256_store_si256(reinterpret_cast<__m256i*>(bit_numbers),
                          _mm256_blendv_epi8(scratch_bit, bit_number, mark));
-      asm volatile("" ::: "memory");
-      for (int l = 0; l < kLanes; ++l) {
-        const std::uint64_t u = static_cast<std::uint64_t>(bit_numbers[l]);
-        words[u >> 6] |= std::uint64_t(1) << (u & 63);
-      }
+      markBitNumbers<kLanes>(words, bit_numbers);
 
       const int far = _mm256_movemask_pd(_mm256_castsi256_pd(_mm256_andnot_si256(inside, visit)));
       if (far != 0) {

@@ -63,6 +63,21 @@ constexpr std::int64_t kFieldGuards = (std::int64_t(1) << 8) |
 constexpr std::int64_t kLastCell = std::int64_t(NearFieldMarks::kCells) - 1;
 static_assert(NearFieldMarks::kCells == 256, "packed keys hold 8 bits per axis");
 
+/// Sets the near-field bitmap bits of the N bit numbers just stored by a lanes' loop (lanes
+/// that mark nothing hold the scratch word's bit), read back as scalars and split into word and
+/// bit by shifts. The compiler barrier keeps GCC from taking word indices and bits out of the
+/// vectors instead, with four extract instructions per lane, which cost 7-9 % of the
+/// integration time.
+template <int N>
+inline __attribute__((always_inline)) void markBitNumbers(std::uint64_t* words,
+                                                          const std::int64_t* bit_numbers) {
+  asm volatile("" ::: "memory");
+  for (int l = 0; l < N; ++l) {
+    const std::uint64_t u = static_cast<std::uint64_t>(bit_numbers[l]);
+    words[u >> 6] |= std::uint64_t(1) << (u & 63);
+  }
+}
+
 /// startDda for the four jobs from `jobs` in the lanes of AVX2 registers: the same float and
 /// double operations in the same order, lane by lane (IEEE arithmetic is exact per lane, and
 /// nothing is fused), so each `s[l]` and `started[l]` equal startDda's (LaneFeeder.cpp).

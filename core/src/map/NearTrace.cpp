@@ -37,7 +37,7 @@ __attribute__((target("avx2,bmi2"))) void traceNearInLanesAvx2(LaneFeeder& feede
   const __m256i low8 = _mm256_set1_epi64x(0xff);
   const __m256i mid8 = _mm256_set1_epi64x(0xff00);
   const __m256i high8 = _mm256_set1_epi64x(0xff0000);
-  alignas(32) std::int64_t word_index[kLanes];
+  alignas(32) std::int64_t bit_numbers[kLanes];
   alignas(32) std::int64_t left[kLanes];
 
   for (;;) {
@@ -85,13 +85,9 @@ __attribute__((target("avx2,bmi2"))) void traceNearInLanesAvx2(LaneFeeder& feede
           _mm256_or_si256(_mm256_or_si256(_mm256_and_si256(coords, low8),
                                           _mm256_and_si256(_mm256_srli_epi64(coords, 1), mid8)),
                           _mm256_and_si256(_mm256_srli_epi64(coords, 2), high8));
-      _mm256_store_si256(reinterpret_cast<__m256i*>(word_index),
+      _mm256_store_si256(reinterpret_cast<__m256i*>(bit_numbers),
                          _mm256_blendv_epi8(scratch_bit, bit_number, mark));
-      asm volatile("" ::: "memory");
-      for (int l = 0; l < kLanes; ++l) {
-        const std::uint64_t u = static_cast<std::uint64_t>(word_index[l]);
-        words[u >> 6] |= std::uint64_t(1) << (u & 63);
-      }
+      markBitNumbers<kLanes>(words, bit_numbers);
       // A lane ends its ray at its end, and leaves the cube when it visits a cell outside.
       ended = _mm256_movemask_pd(_mm256_castsi256_pd(_mm256_andnot_si256(mark, active)));
     }
@@ -213,14 +209,7 @@ __attribute__((target("avx512f,avx512dq,avx512vbmi,bmi2"))) void runWideNearLane
       const __m512i bit_number =
           _mm512_multishift_epi64_epi8(pack_bytes, _mm512_xor_si512(key, mirror));
       _mm512_store_si512(bit_numbers, _mm512_mask_blend_epi64(mark, scratch_bit, bit_number));
-      // The bit numbers are read back from memory and split into word and bit by scalar
-      // shifts: left to itself, GCC takes the word indices and bits out of two vectors with 32
-      // extract instructions, which cost more (9 % of the sample room's integration time).
-      asm volatile("" ::: "memory");
-      for (int l = 0; l < kWide; ++l) {
-        const std::uint64_t u = static_cast<std::uint64_t>(bit_numbers[l]);
-        words[u >> 6] |= std::uint64_t(1) << (u & 63);
-      }
+      markBitNumbers<kWide>(words, bit_numbers);
       ended = _kandn_mask8(mark, active);
     }
     // A lane that stepped out of the cube visits the cell outside: it is handed on.
