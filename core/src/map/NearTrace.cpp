@@ -37,7 +37,9 @@ __attribute__((target("avx2,bmi2"))) void traceNearInLanesAvx2(LaneFeeder& feede
   const __m256i low8 = _mm256_set1_epi64x(0xff);
   const __m256i mid8 = _mm256_set1_epi64x(0xff00);
   const __m256i high8 = _mm256_set1_epi64x(0xff0000);
+  // The bit numbers of the previous step, marked during the next one (runWideNearLanes).
   alignas(32) std::int64_t bit_numbers[kLanes];
+  _mm256_store_si256(reinterpret_cast<__m256i*>(bit_numbers), scratch_bit);
   alignas(32) std::int64_t left[kLanes];
 
   for (;;) {
@@ -85,9 +87,9 @@ __attribute__((target("avx2,bmi2"))) void traceNearInLanesAvx2(LaneFeeder& feede
           _mm256_or_si256(_mm256_or_si256(_mm256_and_si256(coords, low8),
                                           _mm256_and_si256(_mm256_srli_epi64(coords, 1), mid8)),
                           _mm256_and_si256(_mm256_srli_epi64(coords, 2), high8));
+      markBitNumbers<kLanes>(words, bit_numbers);
       _mm256_store_si256(reinterpret_cast<__m256i*>(bit_numbers),
                          _mm256_blendv_epi8(scratch_bit, bit_number, mark));
-      markBitNumbers<kLanes>(words, bit_numbers);
       // A lane ends its ray at its end, and leaves the cube when it visits a cell outside.
       ended = _mm256_movemask_pd(_mm256_castsi256_pd(_mm256_andnot_si256(mark, active)));
     }
@@ -103,6 +105,7 @@ __attribute__((target("avx2,bmi2"))) void traceNearInLanesAvx2(LaneFeeder& feede
       feeder.takeNearRay(lanes, l);
     }
   }
+  markBitNumbers<kLanes>(words, bit_numbers);
   alignas(32) std::int64_t counts[kLanes];
   _mm256_store_si256(reinterpret_cast<__m256i*>(counts), visited);
   feeder.addSteps(std::size_t(counts[0] + counts[1] + counts[2] + counts[3]) - not_visited);
@@ -141,7 +144,10 @@ __attribute__((target("avx512f,avx512dq,avx512vbmi,bmi2"))) void runWideNearLane
   // The bit number of lanes that mark nothing: the scratch word's first bit.
   const __m512i scratch_bit = _mm512_set1_epi64(std::int64_t(NearFieldMarks::kScratchWord) * 64);
   const __m512i pack_bytes = _mm512_set1_epi64(0x2020202020120900);
+  // The bit numbers of the previous step, marked during the next one (and at the end), so that
+  // a step's loads of them find values stored a step earlier.
   alignas(64) std::int64_t bit_numbers[kWide];
+  _mm512_store_si512(bit_numbers, scratch_bit);
 
   NearLanes<kWide>& lanes = state.lanes;
   __m512d tx = _mm512_load_pd(lanes.tx);
@@ -208,14 +214,15 @@ __attribute__((target("avx512f,avx512dq,avx512vbmi,bmi2"))) void runWideNearLane
       // one byte shuffle: bytes 0-2 take the bits from 0, 9 and 18, the others zeros.
       const __m512i bit_number =
           _mm512_multishift_epi64_epi8(pack_bytes, _mm512_xor_si512(key, mirror));
-      _mm512_store_si512(bit_numbers, _mm512_mask_blend_epi64(mark, scratch_bit, bit_number));
       markBitNumbers<kWide>(words, bit_numbers);
+      _mm512_store_si512(bit_numbers, _mm512_mask_blend_epi64(mark, scratch_bit, bit_number));
       ended = _kandn_mask8(mark, active);
     }
     // A lane that stepped out of the cube visits the cell outside: it is handed on.
     if (_kand_mask8(ended, visit) != 0)
       break;
   }
+  markBitNumbers<kWide>(words, bit_numbers);
   _mm512_store_pd(lanes.tx, tx);
   _mm512_store_pd(lanes.ty, ty);
   _mm512_store_pd(lanes.tz, tz);
