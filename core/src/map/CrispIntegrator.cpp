@@ -27,13 +27,14 @@ namespace {
 void castBeams(const Cloud& cloud, detail::ChunkQueue& queue, const OccupancyOptions& options,
                double inv_resolution, detail::NearFieldMarks& near, detail::LaneBuffers& lanes,
                detail::SweepMarks& marks, std::size_t& steps, std::size_t& skipped) {
-  detail::castBeamChunks(cloud, queue, options, inv_resolution, near, lanes, marks, steps, skipped,
-                         [&](const Eigen::Vector3f&, const Eigen::Vector3f& point) {
-                           VoxelKey key;
-                           if (detail::keyOfChecked(point, inv_resolution, key))
-                             marks.at(blockKeyOf(key)).hit.set(cellOffsetInBlock(key));
-                           return std::numeric_limits<double>::infinity();
-                         });
+  detail::castBeamChunks(
+      cloud, queue, options, inv_resolution, near, lanes, marks, steps, skipped,
+      [&](const Eigen::Vector3f&, const Eigen::Vector3f& point) {
+        VoxelKey key;
+        if (detail::keyOfChecked(point, inv_resolution, key) && !near.markHit(key))
+          marks.at(blockKeyOf(key)).hit.set(cellOffsetInBlock(key));
+        return std::numeric_limits<double>::infinity();
+      });
 }
 
 }  // namespace

@@ -206,22 +206,28 @@ class TestMapFiles : public QObject {
       QSKIP("real data not available");
     const Cloud cloud = readThreeDtkScan(scan, threeDtkSensor());
     std::vector<Bytes> files;
-    std::vector<BlockKey> first_blocks;
+    std::vector<std::vector<BlockKey>> orders;
     for (const int threads : {1, 2}) {
       OccupancyOptions options;
       options.threads = threads;
       VoxelGrid grid(options);
       grid.integrate(cloud, 0);
-      first_blocks.push_back(grid.blocks().front().key());
+      std::vector<BlockKey> order;
+      for (const Block& block : grid.blocks())
+        order.push_back(block.key());
+      orders.push_back(order);
       const std::string path = tempDir("pvg-threads") + "/map" + std::to_string(threads) + ".pvg";
       saveMap(grid, path);
       files.push_back(readBytes(path));
     }
-    qInfo("first allocated block: (%d, %d, %d) with 1 thread, (%d, %d, %d) with 2",
-          first_blocks[0].x, first_blocks[0].y, first_blocks[0].z, first_blocks[1].x,
-          first_blocks[1].y, first_blocks[1].z);
-    QVERIFY2(!(first_blocks[0] == first_blocks[1]),
-             "the grids allocate in the same order: no test");
+    QCOMPARE(orders[0].size(), orders[1].size());
+    std::size_t first_difference = 0;
+    while (first_difference < orders[0].size() &&
+           orders[0][first_difference] == orders[1][first_difference])
+      ++first_difference;
+    qInfo("%zu blocks; the allocation orders of 1 and 2 threads first differ at block %zu",
+          orders[0].size(), first_difference);
+    QVERIFY2(first_difference < orders[0].size(), "the grids allocate in the same order: no test");
     QVERIFY(files[0] == files[1]);
   }
 
