@@ -1,11 +1,11 @@
 /// \file CrispIntegrator.cpp
 /// Crisp (OctoMap-equivalent) integration: exactly insertPointCloud with default parameters,
 /// per beam origin. Phase 1 casts rays on worker threads into per-thread bit marks (miss/hit per
-/// cell, each thread taking chunks of consecutive beams on demand); phase 2 splits the touched
-/// blocks into one part per thread by key, ORs each part's marks on its own thread, and applies one
-/// update per touched cell, block by block, again on the worker threads (VoxelGrid::gatherMarks).
-/// Only creating new grid blocks is serial. Both phases are independent of the split, so any thread
-/// count gives the same grid bit for bit.
+/// cell, each thread taking chunks of consecutive beams on demand, from its own part of the sweep
+/// first); phase 2 splits the touched blocks into one part per thread by key, ORs each part's
+/// marks on its own thread, and applies one update per touched cell, block by block, again on the
+/// worker threads (VoxelGrid::gatherMarks). Only creating new grid blocks is serial. Both phases
+/// are independent of the split, so any thread count gives the same grid bit for bit.
 
 #include <cstdlib>
 #include <limits>
@@ -22,13 +22,14 @@
 namespace pvgrid {
 namespace {
 
-/// Casts the beams of the chunks this thread takes from `queue` into `marks` (as
+/// Casts the beams of the chunks worker `worker` takes from `queue` into `marks` (as
 /// castBeamChunks): a Hit beam marks its free cells and its end cell as hit.
-void castBeams(const Cloud& cloud, detail::ChunkQueue& queue, const OccupancyOptions& options,
-               double inv_resolution, detail::NearFieldMarks& near, detail::LaneBuffers& lanes,
-               detail::SweepMarks& marks, std::size_t& steps, std::size_t& skipped) {
+void castBeams(const Cloud& cloud, detail::ChunkQueue& queue, int worker,
+               const OccupancyOptions& options, double inv_resolution, detail::NearFieldMarks& near,
+               detail::LaneBuffers& lanes, detail::SweepMarks& marks, std::size_t& steps,
+               std::size_t& skipped) {
   detail::castBeamChunks(
-      cloud, queue, options, inv_resolution, near, lanes, marks, steps, skipped,
+      cloud, queue, worker, options, inv_resolution, near, lanes, marks, steps, skipped,
       [&](const Eigen::Vector3f&, const Eigen::Vector3f& point) {
         VoxelKey key;
         if (detail::keyOfChecked(point, inv_resolution, key) && !near.markHit(key))
@@ -47,11 +48,12 @@ IntegrationStats VoxelGrid::integrateCrisp(const Cloud& cloud, int stop) {
   prepareMarks(threads, false);
   std::vector<std::size_t> steps(threads, 0);
   std::vector<std::size_t> skipped(threads, 0);
-  // Chunks of consecutive beams, taken on demand: the halves of a sweep can differ several
-  // times in ray length (near walls on one side, open space on the other).
-  detail::ChunkQueue queue(cloud.size(), detail::kBeamChunk);
+  // Chunks of consecutive beams, taken on demand from each thread's own part of the sweep first:
+  // the parts of a sweep can differ several times in ray length (near walls on one side, open
+  // space on the other).
+  detail::ChunkQueue queue(cloud.size(), detail::kBeamChunk, threads);
   detail::runParallel(threads, [&](int t) {
-    castBeams(cloud, queue, options_, inv_resolution_, scratch_->near[t], scratch_->lanes[t],
+    castBeams(cloud, queue, t, options_, inv_resolution_, scratch_->near[t], scratch_->lanes[t],
               scratch_->marks[t], steps[t], skipped[t]);
   });
   for (int t = 0; t < threads; ++t) {

@@ -105,7 +105,7 @@ void traceAndMarkAll(const std::vector<TraceJob>& jobs, double resolution, doubl
                      NearFieldMarks& near, LaneBuffers& lanes, SweepMarks& marks,
                      std::size_t& steps, std::size_t& skipped);
 
-/// Casts the beams of the chunks this thread takes from `queue` into `marks`, the loop both
+/// Casts the beams of the chunks worker `worker` takes from `queue` into `marks`, the loop both
 /// integrators share: the near-field cube is centred on the sweep's first origin; a Hit beam
 /// within options.max_range (any range when it is < 0) goes to hit(origin, point), which handles
 /// its end point and returns the distance at which its free cells stop (+infinity for all of
@@ -114,9 +114,10 @@ void traceAndMarkAll(const std::vector<TraceJob>& jobs, double resolution, doubl
 /// a chunk's beams are then traced by traceAndMarkAll. Adds ray steps and skipped beams (an end
 /// outside the grid).
 template <class Hit>
-void castBeamChunks(const Cloud& cloud, ChunkQueue& queue, const OccupancyOptions& options,
-                    double inv_resolution, NearFieldMarks& near, LaneBuffers& lanes,
-                    SweepMarks& marks, std::size_t& steps, std::size_t& skipped, Hit&& hit) {
+void castBeamChunks(const Cloud& cloud, ChunkQueue& queue, int worker,
+                    const OccupancyOptions& options, double inv_resolution, NearFieldMarks& near,
+                    LaneBuffers& lanes, SweepMarks& marks, std::size_t& steps, std::size_t& skipped,
+                    Hit&& hit) {
   constexpr double kNoStop = std::numeric_limits<double>::infinity();
   const double resolution = options.resolution;
   const double max_range = options.max_range;
@@ -128,7 +129,7 @@ void castBeamChunks(const Cloud& cloud, ChunkQueue& queue, const OccupancyOption
   centerOnFirstOrigin(cloud, inv_resolution, near);
   std::size_t begin = 0;
   std::size_t end = 0;
-  while (queue.next(begin, end)) {
+  while (queue.next(worker, begin, end)) {
     jobs.clear();
     for (std::size_t i = begin; i < end; ++i) {
       const Eigen::Vector3f& origin = cloud.origins[i];

@@ -87,17 +87,17 @@ void spreadHit(const Eigen::Vector3f& point, double sigma, const OccupancyOption
   }
 }
 
-/// Casts the beams of the chunks this thread takes from `queue` into `marks` (as
+/// Casts the beams of the chunks worker `worker` takes from `queue` into `marks` (as
 /// castBeamChunks): a Hit beam's misses stop free_stop_sigmas * sigma before its end point and
 /// its hit is spread over the cells around it.
-void castBeamsRelaxed(const Cloud& cloud, detail::ChunkQueue& queue,
+void castBeamsRelaxed(const Cloud& cloud, detail::ChunkQueue& queue, int worker,
                       const OccupancyOptions& options, const SensorModel& sensor,
                       double inv_resolution, detail::NearFieldMarks& near,
                       detail::LaneBuffers& lanes, detail::SweepMarks& marks, std::size_t& steps,
                       std::size_t& skipped) {
   const double pose_var = options.sigma_pose * options.sigma_pose;
-  detail::castBeamChunks(cloud, queue, options, inv_resolution, near, lanes, marks, steps, skipped,
-                         [&](const Eigen::Vector3f& origin, const Eigen::Vector3f& point) {
+  detail::castBeamChunks(cloud, queue, worker, options, inv_resolution, near, lanes, marks, steps,
+                         skipped, [&](const Eigen::Vector3f& origin, const Eigen::Vector3f& point) {
                            // (With a max_range the norm was also taken for the range test; a beam's
                            // spreading costs far more than that second square root.)
                            const double range = detail::octomapNorm(point - origin);
@@ -122,11 +122,11 @@ IntegrationStats VoxelGrid::integrateRelaxed(const Cloud& cloud, int stop,
   scratch_->near.resize(static_cast<std::size_t>(threads));
   std::vector<std::size_t> steps(threads, 0);
   std::vector<std::size_t> skipped(threads, 0);
-  // Chunks of consecutive beams, taken on demand; marks are ORs and weights maxima, so the
-  // result does not depend on which thread cast which beam.
-  detail::ChunkQueue queue(cloud.size(), detail::kBeamChunk);
+  // Chunks of consecutive beams, taken on demand (each thread's own part first); marks are ORs
+  // and weights maxima, so the result does not depend on which thread cast which beam.
+  detail::ChunkQueue queue(cloud.size(), detail::kBeamChunk, threads);
   detail::runParallel(threads, [&](int t) {
-    castBeamsRelaxed(cloud, queue, options_, sensor, inv_resolution_, scratch_->near[t],
+    castBeamsRelaxed(cloud, queue, t, options_, sensor, inv_resolution_, scratch_->near[t],
                      scratch_->lanes[t], scratch_->marks[t], steps[t], skipped[t]);
   });
   for (int t = 0; t < threads; ++t) {

@@ -221,9 +221,10 @@ class TestOccupancy : public QObject {
     const Eigen::Vector3f second(2.41f, -3.05f, -0.66f);
     const Cloud a = sweepFrom(first);
     const Cloud b = sweepFrom(second);
-    // Full range, and cut at 8 m (the rays up to 25 m long are then traced to their cut end).
+    // Full range, and cut at 8 m (the rays up to 25 m long are then traced to their cut end);
+    // one, two and three threads (three shares of the sweep's chunks, one per thread).
     for (const double max_range : {-1.0, 8.0}) {
-      for (const int threads : {1, 2}) {
+      for (const int threads : {1, 2, 3}) {
         OccupancyOptions o = at(0.05);
         o.threads = threads;
         o.max_range = max_range;
