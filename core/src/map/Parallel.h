@@ -56,7 +56,7 @@ inline void shareOf(std::size_t n, int threads, int t, std::size_t& begin, std::
 class ChunkQueue {
  public:
   /// n items in chunks of `chunk` (> 0), shared by `workers` (> 0) workers.
-  ChunkQueue(std::size_t n, std::size_t chunk, int workers = 1)
+  ChunkQueue(std::size_t n, std::size_t chunk, int workers)
       : n_(n), chunk_(chunk), shares_(static_cast<std::size_t>(workers)) {
     const std::size_t chunks = (n + chunk - 1) / chunk;
     for (int w = 0; w < workers; ++w) {
