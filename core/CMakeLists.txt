@@ -63,6 +63,7 @@ add_library(pvgrid_core
   src/map/RayCast.cpp
   src/map/RelaxedIntegrator.cpp
   src/map/VoxelGrid.cpp
+  src/map/WorkerPool.cpp
   src/map/ZeroedPages.cpp
   src/analysis/Ceiling.cpp
   src/analysis/DenseVolume.cpp

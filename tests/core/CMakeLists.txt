@@ -13,6 +13,7 @@ pvgrid_add_qtest(NAME test_core_io
           io/TestDatasetReader.cpp io/TestBrokenFiles.cpp
   LIBS pvgrid::core)
 pvgrid_add_qtest(NAME test_core_analysis SOURCES analysis/AnalysisTestMain.cpp analysis/TestDenseVolume.cpp analysis/TestGradient.cpp analysis/TestPathPreview.cpp analysis/TestSlice.cpp analysis/TestSelection.cpp analysis/TestMetrics.cpp LIBS pvgrid::core)
+pvgrid_add_qtest(NAME test_core_worker_pool SOURCES map/TestWorkerPool.cpp LIBS pvgrid::core)
 pvgrid_add_qtest(NAME test_core_mapfile
   SOURCES map/MapTestMain.cpp map/TestMapFiles.cpp map/TestOctomapFiles.cpp LIBS pvgrid::core)
 if(PVGRID_WITH_OCTOMAP)

@@ -2,10 +2,12 @@
 /// Crisp (OctoMap-equivalent) integration: exactly insertPointCloud with default parameters,
 /// per beam origin. Phase 1 casts rays on worker threads into per-thread bit marks (miss/hit per
 /// cell, each thread taking chunks of consecutive beams on demand, from its own part of the sweep
-/// first); phase 2 splits the touched blocks into one part per thread by key, ORs each part's
-/// marks on its own thread, and applies one update per touched cell, block by block, again on the
-/// worker threads (VoxelGrid::gatherMarks). Only creating new grid blocks is serial. Both phases
-/// are independent of the split, so any thread count gives the same grid bit for bit.
+/// first); phase 2 splits the touched blocks into one part per thread by key, ORs the other
+/// threads' marks of each part into the owning thread's own marks on that thread, and applies
+/// one update per touched cell, block by block, again on the worker threads
+/// (VoxelGrid::gatherMarks). The phases run on the grid's kept workers (WorkerPool). Only creating
+/// new grid blocks is serial. Both phases are independent of the split, so any thread count gives
+/// the same grid bit for bit.
 
 #include <cstdlib>
 #include <limits>
@@ -52,7 +54,7 @@ IntegrationStats VoxelGrid::integrateCrisp(const Cloud& cloud, int stop) {
   // the parts of a sweep can differ several times in ray length (near walls on one side, open
   // space on the other).
   detail::ChunkQueue queue(cloud.size(), detail::kBeamChunk, threads);
-  detail::runParallel(threads, [&](int t) {
+  scratch_->pool.run(threads, [&](int t) {
     castBeams(cloud, queue, t, options_, inv_resolution_, scratch_->near[t], scratch_->lanes[t],
               scratch_->marks[t], steps[t], skipped[t]);
   });
@@ -61,7 +63,7 @@ IntegrationStats VoxelGrid::integrateCrisp(const Cloud& cloud, int stop) {
     stats.skipped_beams += skipped[t];
   }
 
-  const std::vector<detail::SweepMarks*>& parts = gatherMarks(threads, stats);
+  const detail::AppliedParts& parts = gatherMarks(threads, stats);
   std::vector<std::size_t> hit_cells(threads, 0);
   std::vector<std::size_t> free_cells(threads, 0);
   const float l_hit = l_hit_;
@@ -69,7 +71,7 @@ IntegrationStats VoxelGrid::integrateCrisp(const Cloud& cloud, int stop) {
   const float l_min = l_min_;
   const float l_max = l_max_;
   // Thread t applies its share of the sweep's blocks (forEachAppliedBlock).
-  detail::runParallel(threads, [&](int t) {
+  scratch_->pool.run(threads, [&](int t) {
     detail::CellArrayPool& pool = *pools_->pools[t];
     // Counted locally: hit_cells and free_cells hold all threads' counts in one cache line.
     std::size_t hit_count = 0;

@@ -125,7 +125,7 @@ IntegrationStats VoxelGrid::integrateRelaxed(const Cloud& cloud, int stop,
   // Chunks of consecutive beams, taken on demand (each thread's own part first); marks are ORs
   // and weights maxima, so the result does not depend on which thread cast which beam.
   detail::ChunkQueue queue(cloud.size(), detail::kBeamChunk, threads);
-  detail::runParallel(threads, [&](int t) {
+  scratch_->pool.run(threads, [&](int t) {
     castBeamsRelaxed(cloud, queue, t, options_, sensor, inv_resolution_, scratch_->near[t],
                      scratch_->lanes[t], scratch_->marks[t], steps[t], skipped[t]);
   });
@@ -134,7 +134,7 @@ IntegrationStats VoxelGrid::integrateRelaxed(const Cloud& cloud, int stop,
     stats.skipped_beams += skipped[t];
   }
 
-  const std::vector<detail::SweepMarks*>& parts = gatherMarks(threads, stats);
+  const detail::AppliedParts& parts = gatherMarks(threads, stats);
   std::vector<std::size_t> hit_cells(threads, 0);
   std::vector<std::size_t> free_cells(threads, 0);
   const float l_hit = l_hit_;
@@ -142,13 +142,11 @@ IntegrationStats VoxelGrid::integrateRelaxed(const Cloud& cloud, int stop,
   const float l_min = l_min_;
   const float l_max = l_max_;
   // Part t of the sweep's blocks is applied by thread t (one part when single-threaded).
-  detail::runParallel(threads, [&](int t) {
-    detail::SweepMarks& part = *parts[t];
-    std::vector<detail::MarkBlock>& marks = part.blocks();
+  scratch_->pool.run(threads, [&](int t) {
     detail::CellArrayPool& pool = *pools_->pools[t];
-    for (std::size_t b = 0; b < marks.size(); ++b) {
-      detail::MarkBlock& mark = marks[b];
-      const float* weight = part.weights(static_cast<std::uint32_t>(b)).weight;
+    for (const detail::AppliedMark& applied : parts[t]) {
+      const detail::MarkBlock& mark = *applied.mark;
+      const float* weight = applied.weights->weight;
       BlockMask touched = mark.miss;
       touched.unite(mark.hit);
       const int hits = mark.hit.count();

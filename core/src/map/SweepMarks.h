@@ -6,10 +6,12 @@
 /// for bit. Private to the map code.
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "BlockIndex.h"
 #include "LaneRays.h"
+#include "WorkerPool.h"
 #include "pvgrid/map/Block.h"
 
 namespace pvgrid::detail {
@@ -61,15 +63,11 @@ class SweepMarks {
     weights_.clear();
     with_weights_ = with_weights;
   }
-  /// ORs `other`'s marks (and takes the larger weights) into these.
-  void merge(SweepMarks& other) {
-    for (std::uint32_t j = 0; j < other.blocks_.size(); ++j)
-      mergeBlock(other, j);
-  }
-  /// ORs block number `j` of `other` (and its larger weights) into these.
-  void mergeBlock(SweepMarks& other, std::uint32_t j) {
+  /// Index of block `key` in blocks(), or BlockIndex::kNone when absent.
+  std::uint32_t find(const BlockKey& key) const { return index_.find(key); }
+  /// ORs block number `j` of `other` (and its larger weights) into block number `i` of these.
+  void uniteBlock(std::uint32_t i, const SweepMarks& other, std::uint32_t j) {
     const MarkBlock& src = other.blocks_[j];
-    const std::uint32_t i = indexOf(src.key);
     MarkBlock& dst = blocks_[i];
     dst.miss.unite(src.miss);
     dst.hit.unite(src.hit);
@@ -97,15 +95,27 @@ inline int partOf(const BlockKey& key, int parts) {
   return static_cast<int>((VoxelKeyHash()(key) >> 16) % static_cast<std::size_t>(parts));
 }
 
+/// One block's marks of a whole sweep, as the apply phase takes them: the block, held by the
+/// SweepMarks of one of the threads, with its relaxed weights (nullptr in crisp mode).
+struct AppliedMark {
+  MarkBlock* mark = nullptr;
+  const WeightBlock* weights = nullptr;
+};
+
+/// The marks of a sweep in one part per thread (partOf): each block once, with every thread's
+/// marks of it ORed in.
+using AppliedParts = std::vector<std::vector<AppliedMark>>;
+
 /// Calls f(mark) for each block of `parts` that thread t of `threads` applies to the grid: runs
 /// of 64 consecutive grid blocks (by grid_index) per thread, so that two threads seldom write
 /// neighbouring Block objects (cache lines shared between cores; splitting by key hash put
 /// neighbours on different threads and the apply phase scaled 1.3x on two cores). A block is
 /// applied by the same thread from sweep to sweep.
 template <class F>
-void forEachAppliedBlock(const std::vector<SweepMarks*>& parts, int t, int threads, F&& f) {
-  for (SweepMarks* part : parts) {
-    for (MarkBlock& mark : part->blocks()) {
+void forEachAppliedBlock(const AppliedParts& parts, int t, int threads, F&& f) {
+  for (const std::vector<AppliedMark>& part : parts) {
+    for (const AppliedMark& applied : part) {
+      MarkBlock& mark = *applied.mark;
       if (threads == 1 || static_cast<int>((mark.grid_index >> 6) % unsigned(threads)) == t)
         f(mark);
     }
@@ -118,17 +128,18 @@ struct IntegrationScratch {
   ~IntegrationScratch();
   /// One SweepMarks per worker thread.
   std::vector<SweepMarks> marks;
-  /// With several threads: the marks of the whole sweep, split into one part per thread by
-  /// block (partOf), each merged by its own thread.
-  std::vector<SweepMarks> merged;
   /// buckets[s * threads + p]: indices of thread s's blocks that belong to part p.
   std::vector<std::vector<std::uint32_t>> buckets;
-  /// The parts the apply phase works on (part t by thread t).
-  std::vector<SweepMarks*> parts;
+  /// The blocks of part p that only another thread than p marked: (thread, index) pairs.
+  std::vector<std::vector<std::pair<int, std::uint32_t>>> foreign;
+  /// The parts the apply phase works on (VoxelGrid::gatherMarks).
+  AppliedParts parts;
   /// One near-field bitmap per worker thread (crisp mode).
   std::vector<NearFieldMarks> near;
   /// The lanes' ray buffers of each worker thread.
   std::vector<LaneBuffers> lanes;
+  /// The threads that run the parallel phases (kept from sweep to sweep).
+  WorkerPool pool;
 };
 
 }  // namespace pvgrid::detail

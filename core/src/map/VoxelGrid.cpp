@@ -8,7 +8,6 @@
 #include "BlockIndex.h"
 #include "CellArrayPool.h"
 #include "NearFieldMarks.h"
-#include "Parallel.h"
 #include "SweepMarks.h"
 #include "pvgrid/Error.h"
 #include "pvgrid/sweep/Cloud.h"
@@ -87,47 +86,84 @@ detail::SweepMarks& VoxelGrid::prepareMarks(int threads, bool with_weights) {
   return scratch_->marks[0];
 }
 
-const std::vector<detail::SweepMarks*>& VoxelGrid::gatherMarks(int threads,
-                                                               IntegrationStats& stats) {
+const detail::AppliedParts& VoxelGrid::gatherMarks(int threads, IntegrationStats& stats) {
   detail::IntegrationScratch& s = *scratch_;
-  s.parts.clear();
   for (int t = 0; t < threads; ++t)
     pools_->pool(static_cast<std::size_t>(t));  // every apply thread finds its pool
+  s.parts.resize(static_cast<std::size_t>(threads));
+  for (std::vector<detail::AppliedMark>& part : s.parts)
+    part.clear();
+  const auto appliedMark = [&s](int t, std::uint32_t i) {
+    detail::SweepMarks& marks = s.marks[t];
+    return detail::AppliedMark{&marks.blocks()[i],
+                               marks.withWeights() ? &marks.weights(i) : nullptr};
+  };
   if (threads == 1) {
-    s.parts.push_back(&s.marks[0]);
+    const std::uint32_t count = static_cast<std::uint32_t>(s.marks[0].blocks().size());
+    s.parts[0].reserve(count);
+    for (std::uint32_t i = 0; i < count; ++i)
+      s.parts[0].push_back(appliedMark(0, i));
   } else {
-    // Split the touched blocks into one part per thread (by key), merge each part on its own
-    // thread and look its blocks up in the grid (reads only); then create the missing blocks.
-    const bool with_weights = s.marks[0].withWeights();
-    s.merged.resize(static_cast<std::size_t>(threads));
+    // Split each thread's touched blocks into one part per thread (by key). Thread p then ORs
+    // the other threads' marks of part p into its own marks of the same blocks, and keeps the
+    // blocks it did not mark itself where they are; so each block of the sweep is held once, by
+    // one thread's marks, with every thread's marks in it. Thread p writes only its own blocks
+    // of part p and reads only the other threads' blocks of part p. Then it looks its part's
+    // blocks up in the grid (reads only); only creating the missing blocks is serial.
     s.buckets.resize(static_cast<std::size_t>(threads) * threads);
-    detail::runParallel(threads, [&](int t) {
+    s.foreign.resize(static_cast<std::size_t>(threads));
+    s.pool.run(threads, [&](int t) {
       std::vector<detail::MarkBlock>& own = s.marks[t].blocks();
       for (int p = 0; p < threads; ++p)
         s.buckets[t * threads + p].clear();
       for (std::uint32_t i = 0; i < own.size(); ++i)
         s.buckets[t * threads + detail::partOf(own[i].key, threads)].push_back(i);
     });
-    detail::runParallel(threads, [&](int p) {
-      detail::SweepMarks& part = s.merged[p];
-      part.reset(with_weights);
+    s.pool.run(threads, [&](int p) {
+      detail::SweepMarks& own = s.marks[p];
+      std::vector<std::pair<int, std::uint32_t>>& foreign = s.foreign[p];
+      foreign.clear();
       for (int t = 0; t < threads; ++t) {
-        for (std::uint32_t i : s.buckets[t * threads + p])
-          part.mergeBlock(s.marks[t], i);
+        if (t == p)
+          continue;
+        for (std::uint32_t j : s.buckets[t * threads + p]) {
+          const BlockKey& key = s.marks[t].blocks()[j].key;
+          const std::uint32_t i = own.find(key);
+          if (i != detail::BlockIndex::kNone) {
+            own.uniteBlock(i, s.marks[t], j);
+            continue;
+          }
+          // Not marked by p: held by the first thread that marked it (three or more threads).
+          bool united = false;
+          for (int h = 0; h < t && !united; ++h) {
+            const std::uint32_t k = h == p ? detail::BlockIndex::kNone : s.marks[h].find(key);
+            if (k != detail::BlockIndex::kNone) {
+              s.marks[h].uniteBlock(k, s.marks[t], j);
+              united = true;
+            }
+          }
+          if (!united)
+            foreign.emplace_back(t, j);
+        }
       }
-      for (detail::MarkBlock& mark : part.blocks())
-        mark.grid_index = index_->find(mark.key);
+      std::vector<detail::AppliedMark>& part = s.parts[p];
+      part.reserve(s.buckets[p * threads + p].size() + foreign.size());
+      for (std::uint32_t i : s.buckets[p * threads + p])
+        part.push_back(appliedMark(p, i));
+      for (const std::pair<int, std::uint32_t>& held : foreign)
+        part.push_back(appliedMark(held.first, held.second));
+      for (detail::AppliedMark& applied : part)
+        applied.mark->grid_index = index_->find(applied.mark->key);
     });
-    for (detail::SweepMarks& part : s.merged)
-      s.parts.push_back(&part);
   }
   stats.touched_blocks = 0;
-  for (detail::SweepMarks* part : s.parts) {
-    for (detail::MarkBlock& mark : part->blocks()) {
+  for (std::vector<detail::AppliedMark>& part : s.parts) {
+    for (detail::AppliedMark& applied : part) {
+      detail::MarkBlock& mark = *applied.mark;
       if (threads == 1 || mark.grid_index == detail::BlockIndex::kNone)
         mark.grid_index = findOrCreateBlock(mark.key);
     }
-    stats.touched_blocks += part->blocks().size();
+    stats.touched_blocks += part.size();
   }
   ++sweep_count_;
   return s.parts;

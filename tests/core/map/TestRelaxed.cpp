@@ -1,8 +1,10 @@
 #include <QtTest>
 
 #include <cmath>
+#include <random>
 
 #include "MapTestMain.h"
+#include "MapTestSupport.h"
 #include "pvgrid/map/VoxelGrid.h"
 #include "pvgrid/sweep/Cloud.h"
 #include "pvgrid/sweep/SensorModel.h"
@@ -75,6 +77,38 @@ class TestRelaxed : public QObject {
     wide.integrate(c, 0, sensorWithSigma(0.01));
     QVERIFY(wide.counts().observed() > narrow.counts().observed());
     QVERIFY(wide.cell(VoxelKey{10, 0, 0}).log_odds < narrow.cell(VoxelKey{10, 0, 0}).log_odds);
+  }
+  void anyThreadCountGivesTheSameGrid() {
+    // Two sweeps of random beams, so that the threads' shares of a sweep mark many of the same
+    // blocks (near the origins) and blocks only some of them mark: the spread hits' weights and
+    // the misses must be combined into one update per cell whatever the split.
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+    const auto sweepFrom = [&](const Eigen::Vector3f& origin) {
+      Cloud c;
+      for (int i = 0; i < 40000; ++i) {
+        Eigen::Vector3f d(unit(rng), unit(rng), unit(rng));
+        d.normalize();
+        c.add(origin + d * (0.5f + 4.0f * std::abs(unit(rng))), origin, BeamKind::Hit);
+      }
+      return c;
+    };
+    const Cloud a = sweepFrom({0.31f, -0.42f, 0.17f});
+    const Cloud b = sweepFrom({1.12f, 0.83f, -0.25f});
+    OccupancyOptions o;
+    o.resolution = 0.05;
+    o.mode = OccupancyMode::Relaxed;
+    o.sigma_pose = 0.02;
+    std::vector<VoxelGrid> grids;
+    for (const int threads : {1, 2, 3}) {
+      o.threads = threads;
+      grids.emplace_back(o);
+      grids.back().integrate(a, 0, sensorWithSigma(0.03));
+      grids.back().integrate(b, 1, sensorWithSigma(0.03));
+    }
+    QVERIFY(grids[0].counts().observed() > 100000);
+    QVERIFY(test::sameCells(grids[0], grids[1]));
+    QVERIFY(test::sameCells(grids[0], grids[2]));
   }
 };
 

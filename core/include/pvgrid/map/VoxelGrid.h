@@ -23,6 +23,7 @@ struct SensorModel;
 namespace detail {
 class BlockIndex;
 class SweepMarks;
+struct AppliedMark;
 struct CellArrayPools;
 struct IntegrationScratch;
 }  // namespace detail
@@ -176,7 +177,8 @@ class VoxelGrid {
   IntegrationStats integrateRelaxed(const Cloud& cloud, int stop, const SensorModel& sensor);
   std::uint32_t findOrCreateBlock(const BlockKey& key);
   detail::SweepMarks& prepareMarks(int threads, bool with_weights);
-  const std::vector<detail::SweepMarks*>& gatherMarks(int threads, IntegrationStats& stats);
+  const std::vector<std::vector<detail::AppliedMark>>& gatherMarks(int threads,
+                                                                   IntegrationStats& stats);
   int threadCount(std::size_t beams) const;
 
   OccupancyOptions options_;

@@ -1,0 +1,70 @@
+#pragma once
+/// \file WorkerPool.h
+/// Worker threads kept by a grid from phase to phase and sweep to sweep, so that the four
+/// parallel phases of a sweep do not each start and join new threads (about 45 us per thread on
+/// this VM, and each new thread starts with cold caches). Private to the map code.
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <exception>
+#include <mutex>
+#include <thread>
+#include <type_traits>
+#include <vector>
+
+namespace pvgrid::detail {
+
+/// Runs f(0) .. f(threads-1) on the calling thread and on workers it keeps, as runParallel does.
+/// A worker that finished waits briefly (spinning) for the next phase, then sleeps. Not for use
+/// by two callers at once, nor across fork(): a grid owns its own pool.
+class WorkerPool {
+ public:
+  WorkerPool() = default;
+  /// Stops and joins the workers.
+  ~WorkerPool();
+  WorkerPool(const WorkerPool&) = delete;
+  WorkerPool& operator=(const WorkerPool&) = delete;
+
+  /// Calls f(t) for t = 0 .. threads-1, f(0) on the calling thread, the others on the pool's
+  /// workers (started on first need); waits for all of them and rethrows the first exception.
+  template <class F>
+  void run(int threads, F&& f) {
+    if (threads <= 1) {
+      f(0);
+      return;
+    }
+    using Function = std::remove_reference_t<F>;
+    runErased(
+        threads, [](void* function, int t) { (*static_cast<Function*>(function))(t); },
+        const_cast<void*>(static_cast<const void*>(&f)));
+  }
+
+  /// The number of worker threads started so far (the caller not counted).
+  int workerCount() const { return static_cast<int>(workers_.size()); }
+
+ private:
+  using Call = void (*)(void*, int);
+  void runErased(int threads, Call call, void* function);
+  /// Worker t's loop; `seen` is the generation before its first run.
+  void workerLoop(int t, std::uint64_t seen);
+  void callGuarded(int t);
+
+  std::vector<std::thread> workers_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::condition_variable done_;
+  /// Incremented by each run; a worker runs its part once per value.
+  std::atomic<std::uint64_t> generation_{0};
+  /// Workers that have not finished the current run.
+  std::atomic<int> remaining_{0};
+  /// The current run (set by the caller while every worker is idle).
+  Call call_ = nullptr;
+  void* function_ = nullptr;
+  int threads_ = 0;
+  /// Set by the destructor (under mutex_).
+  bool stopping_ = false;
+  std::exception_ptr failure_;
+};
+
+}  // namespace pvgrid::detail
