@@ -45,7 +45,7 @@ bool spinUntil(Done&& done) {
 WorkerPool::~WorkerPool() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    stopping_ = true;
+    stopping_.store(true, std::memory_order_release);
   }
   wake_.notify_all();
   for (std::thread& w : workers_)
@@ -98,15 +98,16 @@ void WorkerPool::runErased(int threads, Call call, void* function) {
 
 void WorkerPool::workerLoop(int t, std::uint64_t seen) {
   for (;;) {
-    const auto published = [this, &seen] {
-      return generation_.load(std::memory_order_acquire) != seen;
+    const auto woken = [this, &seen] {
+      return stopping_.load(std::memory_order_acquire) ||
+             generation_.load(std::memory_order_acquire) != seen;
     };
-    if (!spinUntil(published)) {
+    if (!spinUntil(woken)) {
       std::unique_lock<std::mutex> lock(mutex_);
-      wake_.wait(lock, [&] { return stopping_ || published(); });
-      if (stopping_)
-        return;
+      wake_.wait(lock, woken);
     }
+    if (stopping_.load(std::memory_order_acquire))
+      return;
     seen = generation_.load(std::memory_order_acquire);
     if (t < threads_)
       callGuarded(t);

@@ -62,8 +62,8 @@ class WorkerPool {
   Call call_ = nullptr;
   void* function_ = nullptr;
   int threads_ = 0;
-  /// Set by the destructor (under mutex_).
-  bool stopping_ = false;
+  /// Set by the destructor (under mutex_, so that no worker misses it on its way to sleep).
+  std::atomic<bool> stopping_{false};
   std::exception_ptr failure_;
 };
 

@@ -73,6 +73,19 @@ class TestWorkerPool : public QObject {
     }
   }
 
+  void poolsStopWhileTheirWorkersSpin() {
+    // Destroyed right after a run, while the worker still spins for the next phase (a grid made
+    // for one query); and destroyed before any run.
+    for (int i = 0; i < 100; ++i) {
+      detail::WorkerPool pool;
+      std::atomic<int> calls{0};
+      pool.run(2, [&](int) { calls.fetch_add(1); });
+      QCOMPARE(calls.load(), 2);
+    }
+    detail::WorkerPool unused;
+    QCOMPARE(unused.workerCount(), 0);
+  }
+
   void workerExceptionReachesTheCallerAndThePoolGoesOn() {
     detail::WorkerPool pool;
     bool thrown = false;
