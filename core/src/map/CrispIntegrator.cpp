@@ -2,12 +2,12 @@
 /// Crisp (OctoMap-equivalent) integration: exactly insertPointCloud with default parameters,
 /// per beam origin. Phase 1 casts rays on worker threads into per-thread bit marks (miss/hit per
 /// cell, each thread taking chunks of consecutive beams on demand, from its own part of the sweep
-/// first); phase 2 splits the touched blocks into one part per thread by key, ORs the other
-/// threads' marks of each part into the owning thread's own marks on that thread, and applies
-/// one update per touched cell, block by block, again on the worker threads
-/// (VoxelGrid::gatherMarks). The phases run on the grid's kept workers (WorkerPool). Only creating
-/// new grid blocks is serial. Both phases are independent of the split, so any thread count gives
-/// the same grid bit for bit.
+/// first); phase 2 splits the touched blocks into one part per thread by key; the thread owning
+/// a part ORs the other threads' marks of each of its blocks into one copy of the block (its
+/// own, or the first other thread's when it did not mark the block), and both threads apply one
+/// update per touched cell, block by block (VoxelGrid::gatherMarks). The phases run on the grid's
+/// kept workers (WorkerPool). Only creating new grid blocks is serial. Both phases are independent
+/// of the split, so any thread count gives the same grid bit for bit.
 
 #include <cstdlib>
 #include <limits>

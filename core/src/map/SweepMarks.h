@@ -34,7 +34,8 @@ struct WeightBlock {
   float weight[kBlockCells] = {};
 };
 
-/// The marks of one thread (or, after merging, of the whole sweep).
+/// The marks of one thread in one sweep (after VoxelGrid::gatherMarks, with the other threads'
+/// marks of the blocks it holds for the apply phase ORed in).
 class SweepMarks {
  public:
   /// The marks of block `key`, created empty when absent.

@@ -4,6 +4,9 @@
 #include "WorkerPool.h"
 
 #include <chrono>
+#include <string>
+
+#include "pvgrid/Error.h"
 
 #if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
@@ -63,24 +66,24 @@ void WorkerPool::callGuarded(int t) {
 }
 
 void WorkerPool::runErased(int threads, Call call, void* function) {
-  // Workers are idle here (the previous run waited for them), so the run's fields may be set.
+  if (static_cast<std::uint64_t>(threads) > kThreadMask)
+    throw InvalidArgument("too many threads for one run: " + std::to_string(threads));
+  // The workers of the previous run have finished, so its fields may be set.
   call_ = call;
   function_ = function;
-  threads_ = threads;
   failure_ = nullptr;
-  const std::uint64_t current = generation_.load(std::memory_order_relaxed);
+  const std::uint64_t generation = generationOf(run_.load(std::memory_order_relaxed)) + 1;
   while (static_cast<int>(workers_.size()) < threads - 1) {
     const int t = static_cast<int>(workers_.size()) + 1;
-    workers_.emplace_back([this, t, current] { workerLoop(t, current); });
+    workers_.emplace_back([this, t, generation] { workerLoop(t, generation - 1); });
   }
-  // Every worker takes part in every run (those beyond `threads` only report back), so no worker
-  // can still be reading this run's fields when the next run sets them.
-  remaining_.store(static_cast<int>(workers_.size()), std::memory_order_relaxed);
+  remaining_.store(threads - 1, std::memory_order_relaxed);
   {
-    // Under the lock, so that a worker about to sleep either sees the new generation or is
-    // woken by the notification.
+    // Under the lock, so that a worker about to sleep either sees the new run or is woken by
+    // the notification.
     std::lock_guard<std::mutex> lock(mutex_);
-    generation_.fetch_add(1, std::memory_order_release);
+    run_.store(generation << kThreadBits | static_cast<std::uint64_t>(threads),
+               std::memory_order_release);
   }
   wake_.notify_all();
   callGuarded(0);
@@ -97,20 +100,28 @@ void WorkerPool::runErased(int threads, Call call, void* function) {
 }
 
 void WorkerPool::workerLoop(int t, std::uint64_t seen) {
+  // A worker spins for the next run only after taking part in one: one left out of a run
+  // (fewer threads than workers) goes back to sleep at once.
+  bool spin = true;
   for (;;) {
     const auto woken = [this, &seen] {
       return stopping_.load(std::memory_order_acquire) ||
-             generation_.load(std::memory_order_acquire) != seen;
+             generationOf(run_.load(std::memory_order_acquire)) != seen;
     };
-    if (!spinUntil(woken)) {
+    if (!spin || !spinUntil(woken)) {
       std::unique_lock<std::mutex> lock(mutex_);
       wake_.wait(lock, woken);
     }
     if (stopping_.load(std::memory_order_acquire))
       return;
-    seen = generation_.load(std::memory_order_acquire);
-    if (t < threads_)
-      callGuarded(t);
+    // Generation and thread count in one load: a worker left out of a run reads none of its
+    // fields, and the caller waits only for the workers it takes.
+    const std::uint64_t run = run_.load(std::memory_order_acquire);
+    seen = generationOf(run);
+    spin = static_cast<std::uint64_t>(t) < (run & kThreadMask);
+    if (!spin)
+      continue;
+    callGuarded(t);
     if (remaining_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
       std::lock_guard<std::mutex> lock(mutex_);
       done_.notify_one();

@@ -16,7 +16,8 @@
 namespace pvgrid::detail {
 
 /// Runs f(0) .. f(threads-1) on the calling thread and on workers it keeps, as runParallel does.
-/// A worker that finished waits briefly (spinning) for the next phase, then sleeps. Not for use
+/// A worker that finished its part waits briefly (spinning) for the next run, then sleeps; a
+/// run with fewer threads wakes the other workers only to let them sleep again. Not for use
 /// by two callers at once, nor across fork(): a grid owns its own pool.
 class WorkerPool {
  public:
@@ -44,24 +45,31 @@ class WorkerPool {
   int workerCount() const { return static_cast<int>(workers_.size()); }
 
  private:
-  using Call = void (*)(void*, int);
+  /// Calls part t of a run: function is the caller's callable.
+  using Call = void (*)(void* function, int t);
+  /// run() for any callable, through `call`.
   void runErased(int threads, Call call, void* function);
   /// Worker t's loop; `seen` is the generation before its first run.
   void workerLoop(int t, std::uint64_t seen);
+  /// Calls part t, keeping the first exception in failure_.
   void callGuarded(int t);
+
+  /// run_ holds the run's generation above its thread count.
+  static constexpr int kThreadBits = 24;
+  static constexpr std::uint64_t kThreadMask = (std::uint64_t(1) << kThreadBits) - 1;
+  static std::uint64_t generationOf(std::uint64_t run) { return run >> kThreadBits; }
 
   std::vector<std::thread> workers_;
   std::mutex mutex_;
   std::condition_variable wake_;
   std::condition_variable done_;
-  /// Incremented by each run; a worker runs its part once per value.
-  std::atomic<std::uint64_t> generation_{0};
-  /// Workers that have not finished the current run.
+  /// The current run: its generation (incremented by each run) and its thread count.
+  std::atomic<std::uint64_t> run_{0};
+  /// Workers of the current run that have not finished it.
   std::atomic<int> remaining_{0};
-  /// The current run (set by the caller while every worker is idle).
+  /// The current run's callable (set by the caller while no worker runs a part).
   Call call_ = nullptr;
   void* function_ = nullptr;
-  int threads_ = 0;
   /// Set by the destructor (under mutex_, so that no worker misses it on its way to sleep).
   std::atomic<bool> stopping_{false};
   std::exception_ptr failure_;
