@@ -6,7 +6,6 @@
 /// for bit. Private to the map code.
 
 #include <cstdint>
-#include <utility>
 #include <vector>
 
 #include "BlockIndex.h"
@@ -131,8 +130,6 @@ struct IntegrationScratch {
   std::vector<SweepMarks> marks;
   /// buckets[s * threads + p]: indices of thread s's blocks that belong to part p.
   std::vector<std::vector<std::uint32_t>> buckets;
-  /// The blocks of part p that only another thread than p marked: (thread, index) pairs.
-  std::vector<std::vector<std::pair<int, std::uint32_t>>> foreign;
   /// The parts the apply phase works on (VoxelGrid::gatherMarks).
   AppliedParts parts;
   /// One near-field bitmap per worker thread (crisp mode).

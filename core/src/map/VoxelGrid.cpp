@@ -111,7 +111,6 @@ const detail::AppliedParts& VoxelGrid::gatherMarks(int threads, IntegrationStats
     // of part p and reads only the other threads' blocks of part p. Then it looks its part's
     // blocks up in the grid (reads only); only creating the missing blocks is serial.
     s.buckets.resize(static_cast<std::size_t>(threads) * threads);
-    s.foreign.resize(static_cast<std::size_t>(threads));
     s.pool.run(threads, [&](int t) {
       std::vector<detail::MarkBlock>& own = s.marks[t].blocks();
       for (int p = 0; p < threads; ++p)
@@ -121,8 +120,9 @@ const detail::AppliedParts& VoxelGrid::gatherMarks(int threads, IntegrationStats
     });
     s.pool.run(threads, [&](int p) {
       detail::SweepMarks& own = s.marks[p];
-      std::vector<std::pair<int, std::uint32_t>>& foreign = s.foreign[p];
-      foreign.clear();
+      std::vector<detail::AppliedMark>& part = s.parts[p];  // keeps its capacity between sweeps
+      for (std::uint32_t i : s.buckets[p * threads + p])
+        part.push_back(appliedMark(p, i));
       for (int t = 0; t < threads; ++t) {
         if (t == p)
           continue;
@@ -143,15 +143,9 @@ const detail::AppliedParts& VoxelGrid::gatherMarks(int threads, IntegrationStats
             }
           }
           if (!united)
-            foreign.emplace_back(t, j);
+            part.push_back(appliedMark(t, j));
         }
       }
-      std::vector<detail::AppliedMark>& part = s.parts[p];
-      part.reserve(s.buckets[p * threads + p].size() + foreign.size());
-      for (std::uint32_t i : s.buckets[p * threads + p])
-        part.push_back(appliedMark(p, i));
-      for (const std::pair<int, std::uint32_t>& held : foreign)
-        part.push_back(appliedMark(held.first, held.second));
       for (detail::AppliedMark& applied : part)
         applied.mark->grid_index = index_->find(applied.mark->key);
     });
