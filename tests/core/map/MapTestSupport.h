@@ -1,12 +1,13 @@
 #pragma once
 /// \file MapTestSupport.h
 /// Shared helpers of the voxel-grid tests: a tiny 3DTK scan reader (cm -> m,
-/// (x, y, z) -> (z, -x, y), r < 15 cm dropped, r > 3270 cm as NoReturn), OctoMap conversion and
-/// cell-by-cell comparisons.
+/// (x, y, z) -> (z, -x, y), r < 15 cm dropped, r > 3270 cm as NoReturn), random sweeps, OctoMap
+/// conversion and cell-by-cell comparisons.
 
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <random>
 #include <sstream>
 #include <string>
 
@@ -16,6 +17,20 @@
 #include "pvgrid/sweep/Cloud.h"
 
 namespace pvgrid::test {
+
+/// Hit beams from `origin` in `attempts` random directions (a uniform point of [-1, 1]^3,
+/// normalised; the few within 1e-3 of the centre are skipped), each ending at range(rng) metres.
+template <class Rng, class Range>
+Cloud randomSweep(const Eigen::Vector3f& origin, int attempts, Rng& rng, Range&& range) {
+  std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+  Cloud c;
+  for (int i = 0; i < attempts; ++i) {
+    const Eigen::Vector3f d(unit(rng), unit(rng), unit(rng));
+    if (d.norm() > 1e-3f)
+      c.add(origin + d.normalized() * range(rng), origin, BeamKind::Hit);
+  }
+  return c;
+}
 
 /// The scanner-frame cloud of a 3DTK scanNNN.3d (all origins 0); empty when unreadable.
 inline Cloud readThreeDtkScanInline(const std::string& path) {

@@ -360,13 +360,8 @@ class TestOccupancy : public QObject {
     std::mt19937 rng(11);
     std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
     const auto sweep = [&](const Eigen::Vector3f& origin) {
-      Cloud c;
-      for (int i = 0; i < 4000; ++i) {
-        const Eigen::Vector3f d(unit(rng), unit(rng), unit(rng));
-        if (d.norm() > 1e-3f)
-          c.add(origin + d.normalized() * (3.0f + 4.0f * unit(rng)), origin, BeamKind::Hit);
-      }
-      return c;
+      return test::randomSweep(origin, 4000, rng,
+                               [&](std::mt19937& r) { return 3.0f + 4.0f * unit(r); });
     };
     const Cloud a = sweep({0.1f, 0.2f, 0.3f});
     const Cloud b = sweep({4.1f, -2.2f, 0.7f});

@@ -85,13 +85,8 @@ class TestRelaxed : public QObject {
     std::mt19937 rng(17);
     std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
     const auto sweepFrom = [&](const Eigen::Vector3f& origin) {
-      Cloud c;
-      for (int i = 0; i < 40000; ++i) {
-        Eigen::Vector3f d(unit(rng), unit(rng), unit(rng));
-        d.normalize();
-        c.add(origin + d * (0.5f + 4.0f * std::abs(unit(rng))), origin, BeamKind::Hit);
-      }
-      return c;
+      return test::randomSweep(origin, 40000, rng,
+                               [&](std::mt19937& r) { return 0.5f + 4.0f * std::abs(unit(r)); });
     };
     const Cloud a = sweepFrom({0.31f, -0.42f, 0.17f});
     const Cloud b = sweepFrom({1.12f, 0.83f, -0.25f});
