@@ -15,10 +15,10 @@
 
 namespace pvgrid::detail {
 
-/// Runs f(0) .. f(threads-1) on the calling thread and on workers it keeps, as runParallel does.
-/// A worker that finished its part waits briefly (spinning) for the next run, then sleeps; a
-/// run with fewer threads wakes the other workers only to let them sleep again. Not for use
-/// by two callers at once, nor across fork(): a grid owns its own pool.
+/// Runs f(0) .. f(threads-1) on the calling thread and on workers it keeps (runParallel is a
+/// pool kept for one call). A worker that finished its part waits briefly (spinning) for the
+/// next run, then sleeps; a run with fewer threads wakes the other workers only to let them
+/// sleep again. Not for use by two callers at once, nor across fork(): a grid owns its own pool.
 class WorkerPool {
  public:
   WorkerPool() = default;
