@@ -28,7 +28,9 @@ inline void cpuRelax() {
 #endif
 }
 
-/// Spins until done() or kSpinTime has passed; true when done() became true.
+/// Spins until done() or kSpinTime has passed; true when done() became true. Yields the core
+/// between rounds of pauses: the thread it waits for may be queued on this very core (a newly
+/// started worker is), and without the yield it would wait for the whole spin.
 template <class Done>
 bool spinUntil(Done&& done) {
   const auto until = std::chrono::steady_clock::now() + kSpinTime;
@@ -38,6 +40,7 @@ bool spinUntil(Done&& done) {
         return true;
       cpuRelax();
     }
+    std::this_thread::yield();
     if (std::chrono::steady_clock::now() >= until)
       return done();
   }
