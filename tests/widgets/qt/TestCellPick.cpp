@@ -4,6 +4,7 @@
 #include <QElapsedTimer>
 #include <QtTest>
 
+#include "GuiInput.h"
 #include "GuiTestMain.h"
 
 #include <memory>
@@ -197,7 +198,7 @@ class TestCellPick : public QObject {
     QCOMPARE(pick_->picked().key, *expected);
     pick_->clearPick();
     QTest::mousePress(mapWidget(), Qt::LeftButton, Qt::NoModifier, centre);
-    QTest::mouseMove(mapWidget(), centre + QPoint(40, 10));
+    test::sendMouseMove(mapWidget(), centre + QPoint(40, 10), Qt::LeftButton);
     QTest::mouseRelease(mapWidget(), Qt::LeftButton, Qt::NoModifier, centre + QPoint(40, 10));
     QVERIFY(!pick_->picked().valid);
     views_->setCameraPreset(CameraPreset::Iso);

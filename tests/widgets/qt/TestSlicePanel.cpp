@@ -7,6 +7,7 @@
 #include <QSignalSpy>
 #include <QtTest>
 
+#include "GuiInput.h"
 #include "GuiTestMain.h"
 
 #include <memory>
@@ -270,8 +271,8 @@ class TestSlicePanel : public QObject {
     const SliceImage& slice = *panel_->currentSlice();
     const auto [known, unknown] = knownAndUnknown(slice);
     const QPoint pos = view_2d_->widgetPosOf(known % slice.width, known / slice.width).toPoint();
-    QTest::mouseMove(view_2d_.get(), pos);
-    QTRY_COMPARE(view_2d_->readout(), view_2d_->readoutAt(pos));
+    test::sendMouseMove(view_2d_.get(), pos);
+    QCOMPARE(view_2d_->readout(), view_2d_->readoutAt(pos));
     QVERIFY(view_2d_->readout().contains(": p "));
   }
 
