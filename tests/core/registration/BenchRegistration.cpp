@@ -52,12 +52,46 @@ void perturb(Dataset& d, double t, double deg) {
     d.stops[k].odometry = Pose::between(poses[k - 1], poses[k]);
 }
 
+constexpr const char* kUsage =
+    "usage: bench_registration DATASET [options]\n"
+    "Runs a RegistrationSession over DATASET and prints each step's time per part, its pose\n"
+    "errors against the truth, and OctoMap's insertPointCloud of the same sweep.\n"
+    "  --filter F             rbf, brf, odometry or matching\n"
+    "  --method M             the scan matcher's method\n"
+    "  --schedule L:D:N,...   match stages: voxel leaf, max correspondence distance, iterations\n"
+    "  --target-leaf L        leaf of the match target (m)\n"
+    "  --max-range R          beams matched up to R m\n"
+    "  --sample-noise         the sample room's odometry and measurement noise floors\n"
+    "  --cells                match against the map's occupied cells\n"
+    "  --crisp                crisp occupancy instead of relaxed\n"
+    "  --odometry-floor T,DEG odometry sigma floors (m, degrees)\n"
+    "  --no-pose-sigma        the map's hits not spread by the pose uncertainty\n"
+    "  --threshold P          occupied threshold of the accuracy figures\n"
+    "  --spread S             Gaussian hit spread in sigmas\n"
+    "  --tau T                relaxation tau\n"
+    "  --truth                odometry from the true poses\n"
+    "  --no-octomap           skip the OctoMap timing\n"
+    "  --perturb T,DEG        move stops 1.. by alternating offsets\n";
+
+int run(int argc, char** argv);
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2) {
-    std::fprintf(stderr, "usage: bench_registration DATASET [options]\n");
-    return 2;
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_registration: %s\n", e.what());
+    return 1;
+  }
+}
+
+namespace {
+
+int run(int argc, char** argv) {
+  if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
+    std::fputs(kUsage, argc < 2 ? stderr : stdout);
+    return argc < 2 ? 2 : 0;
   }
   RegistrationOptions options;
   bool octomap = true;
@@ -106,6 +140,13 @@ int main(int argc, char** argv) {
       octomap = false;
     else if (a == "--perturb")
       std::sscanf(next().c_str(), "%lf,%lf", &perturb_t, &perturb_deg);
+    else if (a == "--help" || a == "-h") {
+      std::fputs(kUsage, stdout);
+      return 0;
+    } else {
+      std::fprintf(stderr, "bench_registration: unknown option '%s'\n%s", a.c_str(), kUsage);
+      return 2;
+    }
   }
   auto dataset = std::make_shared<Dataset>(loadDataset(argv[1]));
   if (use_truth) {
@@ -175,3 +216,5 @@ int main(int argc, char** argv) {
   }
   return 0;
 }
+
+}  // namespace
