@@ -54,7 +54,7 @@ function(pvgrid_add_window_golden_test)
   set(_config "${PROJECT_BINARY_DIR}/golden/${ARG_NAME}-config")
   set_tests_properties(golden_${ARG_NAME} PROPERTIES
     ENVIRONMENT "XDG_CONFIG_HOME=${_config};PVGRID_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
-    LABELS "golden;gui" TIMEOUT ${PVGRID_SHORT_TEST_TIMEOUT})
+    LABELS "golden;gui" TIMEOUT ${PVGRID_SHORT_TEST_TIMEOUT} RESOURCE_LOCK ${PVGRID_DISPLAY_LOCK})
 endfunction()
 
 function(pvgrid_add_golden_test)

@@ -8,6 +8,12 @@ else()
   set(PVGRID_SHORT_TEST_TIMEOUT 300)
 endif()
 
+# The X display of xvfb-run is one for the whole suite, and its pointer and keyboard focus are
+# shared: a test that activates a window, types or moves the mouse can lose the focus to another
+# GUI test's window. Tests that use the display take this CTest resource lock, so at most one of
+# them runs at a time (the other tests still run beside it).
+set(PVGRID_DISPLAY_LOCK pvgrid_x_display)
+
 # pvgrid_add_qtest(NAME <name> SOURCES <files...> LIBS <targets...> [GUI] [LABELS <labels...>])
 # One QtTest executable per module, registered with CTest. GUI tests need an X display: the test
 # command runs the suite under xvfb-run; every other test runs with DISPLAY unset.
@@ -21,6 +27,7 @@ function(pvgrid_add_qtest)
            "PVGRID_REALDATA_DIR=${PVGRID_REALDATA_DIR}")
   if(ARG_GUI)
     list(APPEND ARG_LABELS gui)
+    set_tests_properties(${ARG_NAME} PROPERTIES RESOURCE_LOCK ${PVGRID_DISPLAY_LOCK})
   else()
     list(APPEND _env "QT_QPA_PLATFORM=offscreen" "DISPLAY=")
   endif()
