@@ -151,9 +151,10 @@ QDockWidget* MainWindow::addDock(QWidget* panel, const QString& title, const cha
   return dock;
 }
 
-void MainWindow::setColorMap(ColorMapName map) {
+void MainWindow::setColorMap(ColorMapName map, bool remember) {
   views_->setColorMap(map);
-  QSettings().setValue("view/colorMap", QString::fromLatin1(colorMapName(map)));
+  if (remember)
+    QSettings().setValue("view/colorMap", QString::fromLatin1(colorMapName(map)));
 }
 
 void MainWindow::setCeilingHidden(bool hidden) {

@@ -62,8 +62,8 @@ class MainWindow : public QMainWindow {
   /// Hides (or shows again) the top of the map and the clouds: a room's ceiling.
   void setCeilingHidden(bool hidden);
   /// Entry point of View > Colour map: both views, the slice and the arrows, remembered for
-  /// the next session.
-  void setColorMap(ColorMapName map);
+  /// the next session unless `remember` is false (`--colormap` lasts for its session only).
+  void setColorMap(ColorMapName map, bool remember = true);
 
  protected:
   void closeEvent(QCloseEvent* event) override;

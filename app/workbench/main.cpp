@@ -1,7 +1,8 @@
 // pvgrid-workbench: the desktop program. Also scriptable for documentation, tests and bug
 // reports: pvgrid-workbench INPUT [--step K] [--filter F] [--threshold P_MIN:P_MAX]
-// [--resolution R] [--hide-ceiling] [--slice X,Y,Z:NX,NY,NZ] [--screenshot FILE.png] [--size WxH]
-// [--quit].
+// [--resolution R] [--hide-ceiling] [--slice X,Y,Z:NX,NY,NZ] [--colormap NAME]
+// [--screenshot FILE.png] [--size WxH] [--quit]. A run with --screenshot or --quit neither reads
+// nor writes the saved settings, so the same command gives the same picture on any machine.
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -9,6 +10,7 @@
 #include <QFileInfo>
 #include <QIcon>
 #include <QSettings>
+#include <QTemporaryDir>
 #include <QTimer>
 
 #include <algorithm>
@@ -51,6 +53,16 @@ bool printsOnly(int argc, char** argv) {
   return false;
 }
 
+/// True when the arguments ask for a screenshot or to quit after opening: a scripted run.
+bool scriptedRun(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--quit" || arg == "--screenshot" || arg.rfind("--screenshot=", 0) == 0)
+      return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -61,6 +73,16 @@ int main(int argc, char** argv) {
   QCoreApplication::setOrganizationName("pvgrid");
   QCoreApplication::setApplicationName("pvgrid-workbench");
   QCoreApplication::setApplicationVersion(pvgrid::version());
+  // A scripted run keeps its settings (layout, colour map, smoothing, recent files) in a folder
+  // of its own that starts empty and is removed at exit: the defaults and the command line
+  // decide the picture, and the user's saved session is neither read nor changed.
+  QTemporaryDir scripted_settings;
+  if (scriptedRun(argc, argv) && scripted_settings.isValid()) {
+    for (const QSettings::Scope scope : {QSettings::UserScope, QSettings::SystemScope}) {
+      QSettings::setPath(QSettings::NativeFormat, scope, scripted_settings.path());
+      QSettings::setPath(QSettings::IniFormat, scope, scripted_settings.path());
+    }
+  }
   if (!prints_only) {
     QGuiApplication::setDesktopFileName("io.github.pvgrid.Workbench");
     QApplication::setWindowIcon(QIcon::fromTheme("io.github.pvgrid.Workbench"));
@@ -81,7 +103,9 @@ int main(int argc, char** argv) {
   const QCommandLineOption step("step", "go to step K (0-based; default: the last)", "K");
   const QCommandLineOption screenshot("screenshot", "save a PNG of the whole window", "FILE");
   const QCommandLineOption size("size", "window size, e.g. 1600x900", "WxH");
-  const QCommandLineOption quit("quit", "quit after opening (and the screenshot)");
+  const QCommandLineOption quit("quit",
+                                "quit after opening (and the screenshot); with --screenshot or "
+                                "--quit the saved settings are neither read nor written");
   const QCommandLineOption filter("filter", "pose filter: rbf (default), brf, odometry, matching",
                                   "F");
   const QCommandLineOption threshold("threshold", "cells shown: p in (P_MIN, P_MAX]",
@@ -120,7 +144,8 @@ int main(int argc, char** argv) {
   }
   if (parser.isSet(colormap)) {
     try {
-      window.setColorMap(pvgrid::parseColorMap(parser.value(colormap).toStdString()));
+      window.setColorMap(pvgrid::parseColorMap(parser.value(colormap).toStdString()),
+                         /*remember=*/false);
     } catch (const std::exception& e) {
       fail(QString("--colormap: ") + e.what());
     }
@@ -170,6 +195,14 @@ int main(int argc, char** argv) {
       fail(e.what());
     }
   }
+  // --step: a number now, its range once the input is open (before the registration runs).
+  int step_k = -1;
+  if (parser.isSet(step)) {
+    bool ok = false;
+    step_k = parser.value(step).toInt(&ok);
+    if (!ok || step_k < 0)
+      fail("--step: expected a step number 0, 1, ..., found '" + parser.value(step) + "'");
+  }
   const bool scripted = parser.isSet(screenshot) || parser.isSet(quit) || parser.isSet(step);
   const QStringList inputs = parser.positionalArguments();
   if (inputs.size() > 1)
@@ -183,20 +216,19 @@ int main(int argc, char** argv) {
       window.openAction().report_error(error);
     }
   }
+  if (parser.isSet(step) && step_k >= window.session().stepCount()) {
+    window.session().runner().cancel();
+    window.session().runner().waitForFinished();
+    fail(QString("--step: expected a step in 0..%1, found '%2'")
+             .arg(window.session().stepCount() - 1)
+             .arg(parser.value(step)));
+  }
   if (scripted)
     window.session().runner().waitForFinished();
   if (parser.isSet(hide_ceiling))
     window.setCeilingHidden(true);
-  if (parser.isSet(step)) {
-    bool ok = false;
-    const int k = parser.value(step).toInt(&ok);
-    if (!ok || k < 0 || k >= window.session().stepCount()) {
-      fail(QString("--step: expected a step in 0..%1, found '%2'")
-               .arg(window.session().stepCount() - 1)
-               .arg(parser.value(step)));
-    }
-    window.session().setCurrentStep(k);
-  }
+  if (parser.isSet(step))
+    window.session().setCurrentStep(step_k);
   if (slice_plane) {
     window.slicePanel().setPlane(slice_plane->point, slice_plane->normal);
     window.slicePanel().setShownIn3D(true);  // a slice asked for is drawn in the map view too

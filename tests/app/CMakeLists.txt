@@ -116,6 +116,15 @@ if(PVGRID_BUILD_GUI)
   pvgrid_add_window_golden_test(NAME workbench_window TOLERANCE 0.02  # text antialiasing, points
     ARGS ${PROJECT_SOURCE_DIR}/sample_data/box-room --resolution 0.1 --step 2 --hide-ceiling
          --size 1280x800 --quit)
+  # A scripted run leaves the saved settings alone; a bad --step is refused with its message.
+  add_test(NAME workbench_scripted_run_keeps_settings
+           COMMAND ${CMAKE_COMMAND} "-DPROGRAM=$<TARGET_FILE:pvgrid-workbench>"
+                   "-DINPUT=${PROJECT_SOURCE_DIR}/sample_data/box-room/stop_00.csv"
+                   "-DCONFIG=${PROJECT_BINARY_DIR}/workbench-settings-config"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/WorkbenchSettingsRun.cmake)
+  set_tests_properties(workbench_scripted_run_keeps_settings PROPERTIES
+    ENVIRONMENT "XDG_CONFIG_HOME=${PROJECT_BINARY_DIR}/workbench-settings-config"
+    LABELS gui RESOURCE_LOCK ${PVGRID_DISPLAY_LOCK} TIMEOUT ${PVGRID_SHORT_TEST_TIMEOUT})
   # --help needs no display (it used to abort: no xcb platform plugin without X).
   add_test(NAME workbench_help_without_display COMMAND pvgrid-workbench --help)
   set_tests_properties(workbench_help_without_display PROPERTIES
