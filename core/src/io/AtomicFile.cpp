@@ -74,7 +74,9 @@ void checkWritableFile(const std::string& path) {
   const fs::path parent = fs::path(path).parent_path();
   std::error_code ec;
   if (!parent.empty() && !fs::is_directory(parent, ec)) {
-    throw FileError(path, "write", "folder '" + parent.string() + "' does not exist");
+    throw FileError(path, "write",
+                    fs::exists(parent, ec) ? "'" + parent.string() + "' is a file, not a folder"
+                                           : "folder '" + parent.string() + "' does not exist");
   }
   if (fs::is_directory(path, ec))
     throw FileError(path, "write", "it is a folder");

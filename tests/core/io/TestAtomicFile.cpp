@@ -51,6 +51,23 @@ class TestAtomicFile : public QObject {
     QVERIFY_EXCEPTION_THROWN(writeFileAtomically(dir, [](std::ostream& out) { out << "x"; }),
                              FileError);
   }
+  void aFileWhereTheFolderShouldBeIsNamedAsSuch() {
+    const std::string dir = test::temporaryDirectory("atomic-not-folder");
+    test::writeText(dir + "/plain", "x");
+    const auto message = [](const std::string& path) {
+      try {
+        writeFileAtomically(path, [](std::ostream& out) { out << "y"; });
+      } catch (const FileError& e) {
+        return std::string(e.what());
+      }
+      return std::string();
+    };
+    QVERIFY(message(dir + "/plain/f.txt").find("'" + dir + "/plain' is a file, not a folder") !=
+            std::string::npos);
+    QVERIFY(message(dir + "/none/f.txt").find("folder '" + dir + "/none' does not exist") !=
+            std::string::npos);
+    QCOMPARE(test::readBytes(dir + "/plain"), std::string("x"));
+  }
   void byPathVariantRenamesWhatWasWritten() {
     const std::string dir = test::temporaryDirectory("atomic-bypath");
     writeFileAtomicallyByPath(dir + "/g.bin",
