@@ -91,6 +91,7 @@ class LaneFeeder {
              SweepMarks& marks, std::size_t& steps, std::size_t& skipped)
       : rays_(buffers.rays),
         near_rays_(buffers.near_rays),
+        counted_rays_(buffers.counted_rays),
         far_rays_(buffers.far_rays),
         far_(buffers.far),
         resolution_(resolution),
@@ -150,7 +151,9 @@ class LaneFeeder {
   /// start() for crisp jobs (allCrisp(jobs)) on CPUs with AVX-512 F and DQ, eight rays at a
   /// time, straight into the near pass's queue in its order (queueNearRays'), with the same
   /// arithmetic as startDda in every lane; rays that start outside the cube wait for the far
-  /// pass. traceNearInLanesAvx512 then runs without queueNearRays (NearStart.cpp).
+  /// pass. Rays whose end point lies in the cube and clear of its cell's faces go to the queue
+  /// of rays of known length (CountedNearQueue), the others to NearQueue.
+  /// traceNearInLanesAvx512 then runs without queueNearRays (NearStart.cpp).
   void startNearInLanesAvx512(const std::vector<TraceJob>& jobs);
 
   /// True when no job has a stop distance (crisp rays: the near pass may trace them all).
@@ -200,6 +203,8 @@ class LaneFeeder {
   /// The near pass's queue, as queueNearRays leaves it (for a pass that takes rays from it
   /// itself).
   const NearQueue& nearQueue() const { return near_rays_; }
+  /// The eight-lane pass's rays of known length, as startNearInLanesAvx512 leaves them.
+  const CountedNearQueue& countedQueue() const { return counted_rays_; }
 
   /// Puts the started rays, in the near pass's form, in its queue (near_rays of the buffers),
   /// taken from `parts` parts of the chunk in turn (as many as the pass has lanes), so that
@@ -414,6 +419,7 @@ class LaneFeeder {
   /// index), else null.
   const std::vector<TraceJob>* jobs_ = nullptr;
   NearQueue& near_rays_;
+  CountedNearQueue& counted_rays_;
   /// The next ray of near_rays_ to put in a lane.
   std::size_t near_next_ = 0;
   std::vector<LaneRay>& far_rays_;

@@ -25,6 +25,14 @@ struct LaneRay {
   std::size_t bound;
 };
 
+/// Gives every field of a queue room for n rays and a lane group of padding (the AVX-512 start
+/// stores whole lane groups past the queue's end).
+template <typename... Fields>
+void reserveQueueFields(std::size_t n, Fields*... fields) {
+  const std::size_t capacity = n + kMaxLanes;
+  ((fields->size() < capacity ? fields->resize(capacity) : void()), ...);
+}
+
 /// The near pass's queue of started rays, field by field (NearLanes' form: keys packed and
 /// mirrored; `ray` is a ray's index among the LaneFeeder's started rays), so that the AVX-512
 /// pass fills all its ended lanes at once with one expanding load per field.
@@ -34,15 +42,28 @@ struct NearQueue {
   /// Rays queued.
   std::size_t size = 0;
 
-  /// Makes room for n rays (and a lane group of padding) and empties the queue.
+  /// Makes room for n rays and empties the queue.
   void reset(std::size_t n) {
-    const std::size_t capacity = n + kMaxLanes;
-    if (tx.size() < capacity) {
-      for (std::vector<double>* v : {&tx, &ty, &tz, &dx, &dy, &dz, &length})
-        v->resize(capacity);
-      for (std::vector<std::int64_t>* v : {&key, &end, &mirror, &ray})
-        v->resize(capacity);
-    }
+    reserveQueueFields(n, &tx, &ty, &tz, &dx, &dy, &dz, &length, &key, &end, &mirror, &ray);
+    size = 0;
+  }
+};
+
+/// The AVX-512 near pass's queue of rays whose number of steps is known when they start: their
+/// end cell lies in the cube and their end point clear of its cell's faces
+/// (LaneFeeder::startNearInLanesAvx512), so OctoMap's loop reaches the end cell after exactly
+/// as many steps as the cells lie apart, and none of its tests can end the ray before. The
+/// pass runs them without those tests: NearQueue's fields without the length and the end cell,
+/// and the cells each ray has left to visit.
+struct CountedNearQueue {
+  std::vector<double> tx, ty, tz, dx, dy, dz;
+  std::vector<std::int64_t> key, mirror, remaining;
+  /// Rays queued.
+  std::size_t size = 0;
+
+  /// Makes room for n rays and empties the queue.
+  void reset(std::size_t n) {
+    reserveQueueFields(n, &tx, &ty, &tz, &dx, &dy, &dz, &key, &mirror, &remaining);
     size = 0;
   }
 };
@@ -56,6 +77,8 @@ struct LaneBuffers {
   /// The near pass's queue of rays, as LaneFeeder::queueNearRays (four-lane pass) or
   /// LaneFeeder::startNearInLanesAvx512 (eight-lane pass) leaves it.
   NearQueue near_rays;
+  /// The eight-lane pass's rays of known length (LaneFeeder::startNearInLanesAvx512).
+  CountedNearQueue counted_rays;
   /// The rays the near pass handed on (they left the cube, or started outside it).
   std::vector<LaneRay> far_rays;
   std::vector<VoxelKey> far[kLanes];

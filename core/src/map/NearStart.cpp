@@ -26,8 +26,10 @@ __attribute__((target("avx512f,avx512dq"))) void LaneFeeder::startNearInLanesAvx
   all_crisp_ = true;
   jobs_ = &jobs;
   near_rays_.reset(jobs.size());
+  counted_rays_.reset(jobs.size());
   near_next_ = 0;
   NearQueue& q = near_rays_;
+  CountedNearQueue& cq = counted_rays_;
 
   const VoxelKey& base = cursor_.base_cell;
   const __m512d base_x = _mm512_set1_pd(base.x);
@@ -44,6 +46,14 @@ __attribute__((target("avx512f,avx512dq"))) void LaneFeeder::startNearInLanesAvx
   const __m512d sign = _mm512_set1_pd(-0.0);
   const __m512d last_cell = _mm512_set1_pd(double(kLastCell));
   const __m512i last_cell_i = _mm512_set1_epi64(kLastCell);
+  const __m512d one = _mm512_set1_pd(1.0);
+  // How far (in cells) an end point must lie from its cell's faces for its ray's number of steps
+  // to be known: 1e-3 of a cell, plus the float rounding of the ray's direction and length over
+  // its length (a few float ulps of it; 2e-6 is about 5 times that) and the float half cell of
+  // the borders.
+  const __m512d clear_cells = _mm512_set1_pd(1e-3 + 1e-7 * inv_resolution_);
+  const __m512d clear_per_length = _mm512_set1_pd(2e-6 * inv_resolution_);
+  const __m512i field = _mm512_set1_epi64((std::int64_t(1) << kAxisBits) - 1);
   std::uint64_t* const words = cursor_.words;
 
   // Lane p takes the jobs of part p of the chunk (as queueNearRays' parts), one per round, so
@@ -75,7 +85,7 @@ __attribute__((target("avx512f,avx512dq"))) void LaneFeeder::startNearInLanesAvx
     const __m512i float_index = _mm512_mullo_epi64(jobs_i, _mm512_set1_epi64(kFloatsPerJob));
 
     __m256 o[3], d[3];
-    __m512d key[3], key_end[3];
+    __m512d key[3], key_end[3], in_end_cell[3];
     __mmask8 in_grid = used;
     __mmask8 same_cell = used;
     for (int a = 0; a < 3; ++a) {
@@ -85,8 +95,9 @@ __attribute__((target("avx512f,avx512dq"))) void LaneFeeder::startNearInLanesAvx
       // cellIndexChecked: floor(inv_resolution * coordinate) within +-kMaxCellIndex (NaN fails).
       key[a] = _mm512_roundscale_pd(_mm512_mul_pd(inv, _mm512_cvtps_pd(o[a])),
                                     _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
-      key_end[a] = _mm512_roundscale_pd(_mm512_mul_pd(inv, _mm512_cvtps_pd(e)),
-                                        _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
+      const __m512d end_cells = _mm512_mul_pd(inv, _mm512_cvtps_pd(e));
+      key_end[a] = _mm512_roundscale_pd(end_cells, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
+      in_end_cell[a] = _mm512_sub_pd(end_cells, key_end[a]);  // exact: [0, 1)
       in_grid = _kand_mask8(in_grid, _mm512_cmp_pd_mask(key[a], low, _CMP_GE_OQ));
       in_grid = _kand_mask8(in_grid, _mm512_cmp_pd_mask(key[a], high, _CMP_LE_OQ));
       in_grid = _kand_mask8(in_grid, _mm512_cmp_pd_mask(key_end[a], low, _CMP_GE_OQ));
@@ -164,8 +175,30 @@ __attribute__((target("avx512f,avx512dq"))) void LaneFeeder::startNearInLanesAvx
       packed_mirror = _mm512_or_si512(packed_mirror, _mm512_slli_epi64(mirror, unsigned(shift)));
       bit_number = _mm512_or_si512(bit_number, _mm512_slli_epi64(k, unsigned(8 * a)));
     }
-    packed_end = _mm512_mask_blend_epi64(_mm512_test_epi64_mask(end_outside, end_outside),
-                                         packed_end, _mm512_set1_epi64(-1));
+    const __mmask8 end_in_cube = _mm512_testn_epi64_mask(end_outside, end_outside);
+    packed_end = _mm512_mask_blend_epi64(end_in_cube, _mm512_set1_epi64(-1), packed_end);
+
+    // Rays of known length: the end in the cube, its point clear of the end cell's faces.
+    const __m512d clear =
+        _mm512_add_pd(clear_cells, _mm512_mul_pd(clear_per_length, _mm512_cvtps_pd(length)));
+    const __m512d clear_far = _mm512_sub_pd(one, clear);
+    __mmask8 counted = _kand_mask8(inside, end_in_cube);
+    for (int a = 0; a < 3; ++a) {
+      counted = _kand_mask8(counted, _mm512_cmp_pd_mask(in_end_cell[a], clear, _CMP_GT_OQ));
+      counted = _kand_mask8(counted, _mm512_cmp_pd_mask(in_end_cell[a], clear_far, _CMP_LT_OQ));
+    }
+    // Steps to the end cell: the sum of the packed fields' differences (each field counts up).
+    const __m512i apart = _mm512_sub_epi64(packed_end, packed_key);
+    const __m512i steps = _mm512_add_epi64(
+        _mm512_and_si512(apart, field),
+        _mm512_add_epi64(_mm512_and_si512(_mm512_srli_epi64(apart, kAxisBits), field),
+                         _mm512_and_si512(_mm512_srli_epi64(apart, 2 * kAxisBits), field)));
+    // The cells before the end cell; a ray whose end cell is next to its first one visits none.
+    const __m512i remaining = _mm512_sub_epi64(steps, _mm512_set1_epi64(1));
+    counted_steps_ += std::size_t(_mm512_mask_reduce_add_epi64(counted, remaining));
+    const __mmask8 queued =
+        _kand_mask8(counted, _mm512_cmpgt_epi64_mask(remaining, _mm512_setzero_si512()));
+    const __mmask8 checked = _kandn_mask8(counted, inside);
     // The origin's cell is the ray's first visited cell.
     _mm512_store_si512(bit_numbers, bit_number);
     for (unsigned e = _cvtmask8_u32(inside); e != 0; e &= e - 1) {
@@ -175,20 +208,37 @@ __attribute__((target("avx512f,avx512dq"))) void LaneFeeder::startNearInLanesAvx
 
     // Appended in lane order; the store may write up to seven entries past the new end (the
     // queue has a lane group of room).
-    const std::size_t at = q.size;
-    _mm512_storeu_pd(q.tx.data() + at, _mm512_maskz_compress_pd(inside, t_max[0]));
-    _mm512_storeu_pd(q.ty.data() + at, _mm512_maskz_compress_pd(inside, t_max[1]));
-    _mm512_storeu_pd(q.tz.data() + at, _mm512_maskz_compress_pd(inside, t_max[2]));
-    _mm512_storeu_pd(q.dx.data() + at, _mm512_maskz_compress_pd(inside, t_delta[0]));
-    _mm512_storeu_pd(q.dy.data() + at, _mm512_maskz_compress_pd(inside, t_delta[1]));
-    _mm512_storeu_pd(q.dz.data() + at, _mm512_maskz_compress_pd(inside, t_delta[2]));
-    _mm512_storeu_pd(q.length.data() + at,
-                     _mm512_maskz_compress_pd(inside, _mm512_cvtps_pd(length)));
-    _mm512_storeu_si512(q.key.data() + at, _mm512_maskz_compress_epi64(inside, packed_key));
-    _mm512_storeu_si512(q.end.data() + at, _mm512_maskz_compress_epi64(inside, packed_end));
-    _mm512_storeu_si512(q.mirror.data() + at, _mm512_maskz_compress_epi64(inside, packed_mirror));
-    _mm512_storeu_si512(q.ray.data() + at, _mm512_maskz_compress_epi64(inside, jobs_i));
-    q.size = at + std::size_t(__builtin_popcount(_cvtmask8_u32(inside)));
+    if (queued != 0) {
+      const std::size_t at = cq.size;
+      _mm512_storeu_pd(cq.tx.data() + at, _mm512_maskz_compress_pd(queued, t_max[0]));
+      _mm512_storeu_pd(cq.ty.data() + at, _mm512_maskz_compress_pd(queued, t_max[1]));
+      _mm512_storeu_pd(cq.tz.data() + at, _mm512_maskz_compress_pd(queued, t_max[2]));
+      _mm512_storeu_pd(cq.dx.data() + at, _mm512_maskz_compress_pd(queued, t_delta[0]));
+      _mm512_storeu_pd(cq.dy.data() + at, _mm512_maskz_compress_pd(queued, t_delta[1]));
+      _mm512_storeu_pd(cq.dz.data() + at, _mm512_maskz_compress_pd(queued, t_delta[2]));
+      _mm512_storeu_si512(cq.key.data() + at, _mm512_maskz_compress_epi64(queued, packed_key));
+      _mm512_storeu_si512(cq.mirror.data() + at,
+                          _mm512_maskz_compress_epi64(queued, packed_mirror));
+      _mm512_storeu_si512(cq.remaining.data() + at, _mm512_maskz_compress_epi64(queued, remaining));
+      cq.size = at + std::size_t(__builtin_popcount(_cvtmask8_u32(queued)));
+    }
+    if (checked != 0) {
+      const std::size_t at = q.size;
+      _mm512_storeu_pd(q.tx.data() + at, _mm512_maskz_compress_pd(checked, t_max[0]));
+      _mm512_storeu_pd(q.ty.data() + at, _mm512_maskz_compress_pd(checked, t_max[1]));
+      _mm512_storeu_pd(q.tz.data() + at, _mm512_maskz_compress_pd(checked, t_max[2]));
+      _mm512_storeu_pd(q.dx.data() + at, _mm512_maskz_compress_pd(checked, t_delta[0]));
+      _mm512_storeu_pd(q.dy.data() + at, _mm512_maskz_compress_pd(checked, t_delta[1]));
+      _mm512_storeu_pd(q.dz.data() + at, _mm512_maskz_compress_pd(checked, t_delta[2]));
+      _mm512_storeu_pd(q.length.data() + at,
+                       _mm512_maskz_compress_pd(checked, _mm512_cvtps_pd(length)));
+      _mm512_storeu_si512(q.key.data() + at, _mm512_maskz_compress_epi64(checked, packed_key));
+      _mm512_storeu_si512(q.end.data() + at, _mm512_maskz_compress_epi64(checked, packed_end));
+      _mm512_storeu_si512(q.mirror.data() + at,
+                          _mm512_maskz_compress_epi64(checked, packed_mirror));
+      _mm512_storeu_si512(q.ray.data() + at, _mm512_maskz_compress_epi64(checked, jobs_i));
+      q.size = at + std::size_t(__builtin_popcount(_cvtmask8_u32(checked)));
+    }
   }
 }
 #pragma GCC diagnostic pop

@@ -241,6 +241,74 @@ __attribute__((target("avx512f,avx512dq,avx512vbmi,bmi2"))) void runWideNearLane
   state.visited = visited;
 }
 
+/// The rays of known length (CountedNearQueue) in eight lanes: each run of the loop lasts until
+/// the first of the lanes' rays has visited its last cell, so the steps need none of the end
+/// tests of runWideNearLanes (end cell, length, leaving the cube: a ray's cells lie between its
+/// first and end cells, in the cube). The steps themselves are runWideNearLanes'.
+__attribute__((target("avx512f,avx512dq,avx512vbmi,bmi2"))) void runCountedNearLanes(
+    const CountedNearQueue& queue, std::uint64_t* const words) {
+  const __m512i one = _mm512_set1_epi64(1);
+  const __m512i step_y = _mm512_set1_epi64(std::int64_t(1) << kAxisBits);
+  const __m512i step_z = _mm512_set1_epi64(std::int64_t(1) << (2 * kAxisBits));
+  const __m512i scratch_bit = _mm512_set1_epi64(std::int64_t(NearFieldMarks::kScratchWord) * 64);
+  const __m512i pack_bytes = _mm512_set1_epi64(0x2020202020120900);
+  alignas(64) std::int64_t bit_numbers[kMaxLanes];
+  _mm512_store_si512(bit_numbers, scratch_bit);
+
+  // Lanes without a ray step on zeros and mark the scratch word.
+  __m512d tx = _mm512_setzero_pd(), ty = _mm512_setzero_pd(), tz = _mm512_setzero_pd();
+  __m512d dx = _mm512_setzero_pd(), dy = _mm512_setzero_pd(), dz = _mm512_setzero_pd();
+  __m512i key = _mm512_setzero_si512(), mirror = _mm512_setzero_si512();
+  __m512i remaining = _mm512_setzero_si512();
+  __mmask8 active = 0;
+  __mmask8 ended = 0xff;
+  std::size_t next = 0;
+  for (;;) {
+    const std::size_t wanted = std::size_t(__builtin_popcount(_cvtmask8_u32(ended)));
+    const std::size_t left_in_queue = queue.size - next;
+    const __mmask8 fill =
+        wanted <= left_in_queue
+            ? ended
+            : _cvtu32_mask8(_pdep_u32((1u << left_in_queue) - 1u, _cvtmask8_u32(ended)));
+    tx = _mm512_mask_expandloadu_pd(tx, fill, queue.tx.data() + next);
+    ty = _mm512_mask_expandloadu_pd(ty, fill, queue.ty.data() + next);
+    tz = _mm512_mask_expandloadu_pd(tz, fill, queue.tz.data() + next);
+    dx = _mm512_mask_expandloadu_pd(dx, fill, queue.dx.data() + next);
+    dy = _mm512_mask_expandloadu_pd(dy, fill, queue.dy.data() + next);
+    dz = _mm512_mask_expandloadu_pd(dz, fill, queue.dz.data() + next);
+    key = _mm512_mask_expandloadu_epi64(key, fill, queue.key.data() + next);
+    mirror = _mm512_mask_expandloadu_epi64(mirror, fill, queue.mirror.data() + next);
+    remaining = _mm512_mask_expandloadu_epi64(remaining, fill, queue.remaining.data() + next);
+    next += std::size_t(__builtin_popcount(_cvtmask8_u32(fill)));
+    active = _kor_mask8(_kandn_mask8(ended, active), fill);
+    if (active == 0)
+      break;
+
+    // Every queued ray has a cell left to visit, so a run has at least one step.
+    const std::int64_t run = _mm512_mask_reduce_min_epi64(active, remaining);
+    remaining = _mm512_sub_epi64(remaining, _mm512_set1_epi64(run));
+    ended = _kand_mask8(active, _mm512_cmpeq_epi64_mask(remaining, _mm512_setzero_si512()));
+    for (std::int64_t i = 0; i < run; ++i) {
+      const __mmask8 x_before_y = _mm512_cmp_pd_mask(tx, ty, _CMP_LT_OQ);
+      const __mmask8 x_before_z = _mm512_cmp_pd_mask(tx, tz, _CMP_LT_OQ);
+      const __mmask8 y_before_z = _mm512_cmp_pd_mask(ty, tz, _CMP_LT_OQ);
+      const __mmask8 mx = _kand_mask8(x_before_y, x_before_z);
+      const __mmask8 my = _kandn_mask8(x_before_y, y_before_z);
+      const __mmask8 mz = _knot_mask8(_kor_mask8(mx, my));
+      tx = _mm512_mask_add_pd(tx, mx, tx, dx);
+      ty = _mm512_mask_add_pd(ty, my, ty, dy);
+      tz = _mm512_mask_add_pd(tz, mz, tz, dz);
+      key = _mm512_add_epi64(
+          key, _mm512_mask_blend_epi64(mx, _mm512_mask_blend_epi64(my, step_z, step_y), one));
+      const __m512i bit_number =
+          _mm512_multishift_epi64_epi8(pack_bytes, _mm512_xor_si512(key, mirror));
+      markBitNumbers<kMaxLanes>(words, bit_numbers);
+      _mm512_store_si512(bit_numbers, _mm512_mask_blend_epi64(active, scratch_bit, bit_number));
+    }
+  }
+  markBitNumbers<kMaxLanes>(words, bit_numbers);
+}
+
 }  // namespace
 
 /// The near pass in the eight lanes of AVX-512 registers, as traceNearInLanesAvx2 with the
@@ -249,6 +317,7 @@ __attribute__((target("avx512f,avx512dq,avx512vbmi,bmi2"))) void runWideNearLane
 /// runWideNearLanes until a ray steps out of the cube (rare in a room), which is handed on here.
 /// The queue is LaneFeeder::startNearInLanesAvx512's.
 void traceNearInLanesAvx512(LaneFeeder& feeder) {
+  runCountedNearLanes(feeder.countedQueue(), feeder.words());
   alignas(64) WideNearState state;
   for (;;) {
     runWideNearLanes(feeder.nearQueue(), feeder.words(), state);

@@ -43,6 +43,56 @@ OccupancyOptions at(double resolution) {
   return o;
 }
 
+/// One sweep as OctoMap's insertPointCloud marks it, beam by beam from each beam's own origin
+/// (no-return beams cut at `o.no_return_free_length`): the union of the rays' keys less the
+/// hits, the hits, and the number of ray keys (pvgrid's ray_steps).
+struct OctomapSweep {
+  octomap::KeySet free_keys;
+  octomap::KeySet hit_keys;
+  std::size_t ray_keys = 0;
+};
+
+OctomapSweep octomapSweep(const Cloud& c, const OccupancyOptions& o) {
+  octomap::OcTree tree(o.resolution);
+  OctomapSweep sweep;
+  octomap::KeyRay ray;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    const Eigen::Vector3f& a = c.origins[i];
+    const Eigen::Vector3f b = c.kinds[i] == BeamKind::NoReturn
+                                  ? octomapCut(a, c.points[i], o.no_return_free_length)
+                                  : c.points[i];
+    const octomap::point3d from(a.x(), a.y(), a.z());
+    const octomap::point3d to(b.x(), b.y(), b.z());
+    if (!tree.computeRayKeys(from, to, ray))
+      continue;
+    sweep.ray_keys += ray.size();
+    sweep.free_keys.insert(ray.begin(), ray.end());
+    if (c.kinds[i] == BeamKind::Hit)
+      sweep.hit_keys.insert(tree.coordToKey(to));
+  }
+  for (const octomap::OcTreeKey& k : sweep.hit_keys)
+    sweep.free_keys.erase(k);
+  return sweep;
+}
+
+/// Integrates `c` with 1 and 2 threads and checks the grid holds exactly OctoMap's cells of the
+/// sweep (octomapSweep) and its ray_steps are OctoMap's ray keys.
+void checkSweepAgainstOctomap(const Cloud& c, OccupancyOptions o) {
+  const OctomapSweep expected = octomapSweep(c, o);
+  for (const int threads : {1, 2}) {
+    o.threads = threads;
+    VoxelGrid grid(o);
+    QCOMPARE(grid.integrate(c, 0).ray_steps, expected.ray_keys);
+    const CellCounts counts = grid.counts();
+    QCOMPARE(counts.occupied, expected.hit_keys.size());
+    QCOMPARE(counts.free, expected.free_keys.size());
+    for (const octomap::OcTreeKey& k : expected.hit_keys)
+      QCOMPARE(grid.state(test::fromOctomapKey(k)), CellState::Occupied);
+    for (const octomap::OcTreeKey& k : expected.free_keys)
+      QCOMPARE(grid.state(test::fromOctomapKey(k)), CellState::Free);
+  }
+}
+
 }  // namespace
 
 class TestOccupancy : public QObject {
@@ -297,37 +347,40 @@ class TestOccupancy : public QObject {
 
     OccupancyOptions o = at(0.05);
     o.no_return_free_length = 4.0;
-    octomap::OcTree tree(o.resolution);
-    octomap::KeySet free_keys;
-    octomap::KeySet hit_keys;
-    octomap::KeyRay ray;
-    std::size_t ray_keys = 0;
-    for (std::size_t i = 0; i < c.size(); ++i) {
-      const Eigen::Vector3f& a = c.origins[i];
-      const Eigen::Vector3f b = c.kinds[i] == BeamKind::NoReturn
-                                    ? octomapCut(a, c.points[i], o.no_return_free_length)
-                                    : c.points[i];
-      const octomap::point3d from(a.x(), a.y(), a.z());
-      const octomap::point3d to(b.x(), b.y(), b.z());
-      QVERIFY(tree.computeRayKeys(from, to, ray));
-      ray_keys += ray.size();
-      free_keys.insert(ray.begin(), ray.end());
-      if (c.kinds[i] == BeamKind::Hit)
-        hit_keys.insert(tree.coordToKey(to));
-    }
-    for (const octomap::OcTreeKey& k : hit_keys)
-      free_keys.erase(k);
-    for (const int threads : {1, 2}) {
-      o.threads = threads;
-      VoxelGrid grid(o);
-      QCOMPARE(grid.integrate(c, 0).ray_steps, ray_keys);
-      const CellCounts counts = grid.counts();
-      QCOMPARE(counts.occupied, hit_keys.size());
-      QCOMPARE(counts.free, free_keys.size());
-      for (const octomap::OcTreeKey& k : hit_keys)
-        QCOMPARE(grid.state(test::fromOctomapKey(k)), CellState::Occupied);
-      for (const octomap::OcTreeKey& k : free_keys)
-        QCOMPARE(grid.state(test::fromOctomapKey(k)), CellState::Free);
+    checkSweepAgainstOctomap(c, o);
+  }
+  void raysEndingOnAndBesideCellFacesMatchOctomapRayKeys() {
+    // The near pass runs a ray without its end tests when the ray's end point lies clear of
+    // its end cell's faces (CountedNearQueue): OctoMap's loop then reaches the end cell after
+    // exactly as many steps as the cells lie apart. Ends on the faces, just within and just
+    // beyond that margin (1e-3 of a cell and a few float ulps over the length), deep inside
+    // cells, from origins on cell corners (as 3DTK scans have them) and off them, short and
+    // across the cube, at 5 cm and 1 cm: OctoMap's keys and ray steps, whichever loop runs.
+    const double in_cell[] = {0.0,    1e-7,         1e-5,       2e-4,       8e-4,   1e-3,
+                              1.1e-3, 1.5e-3,       3e-3,       0.013,      0.5,    0.97,
+                              0.997,  1.0 - 1.5e-3, 1.0 - 1e-3, 1.0 - 8e-4, 0.9999, 1.0 - 1e-7};
+    constexpr int kOffsets = sizeof(in_cell) / sizeof(in_cell[0]);
+    std::mt19937 rng(20261225);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    for (const double res : {0.05, 0.01}) {
+      const Eigen::Vector3f origins[] = {
+          Eigen::Vector3f::Zero(), Eigen::Vector3f(float(3 * res), float(-2 * res), float(res)),
+          Eigen::Vector3f(float(0.37 * res), float(-0.81 * res), float(0.52 * res))};
+      Cloud c;
+      for (int i = 0; i < 9000; ++i) {
+        const Eigen::Vector3f& origin = origins[i % 3];
+        // Up to 120 cells out (the cube reaches 128 cells around the first origin), or up to 4.
+        const double reach = (i % 4 == 0 ? 4.0 : 120.0) * res;
+        Eigen::Vector3f end;
+        for (int a = 0; a < 3; ++a) {
+          const double cell = std::floor((origin[a] + unit(rng) * reach) / res);
+          end[a] = float((cell + in_cell[rng() % kOffsets]) * res);
+        }
+        c.add(end, origin, BeamKind::Hit);
+      }
+      checkSweepAgainstOctomap(c, at(res));
+      if (QTest::currentTestFailed())
+        return;
     }
   }
   void raysOfZeroFloatLengthVisitNothing() {
