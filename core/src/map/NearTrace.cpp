@@ -6,6 +6,8 @@
 /// general loop, traceInLanesAvx2, which marks the far cells. Four lanes in AVX2 registers, or
 /// eight in AVX-512 registers with the axis choice in mask registers.
 
+#include <algorithm>
+
 #include "LaneFeeder.h"
 
 #if PVGRID_LANES
@@ -117,6 +119,51 @@ __attribute__((target("avx2,bmi2"))) void traceNearInLanesAvx2(LaneFeeder& feede
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 namespace {
 
+#define PVGRID_WIDE_INLINE \
+  __attribute__((always_inline, target("avx512f,avx512dq,avx512vbmi,bmi2"))) inline
+
+/// The constants of a step of eight lanes.
+struct WideStepConstants {
+  __m512i one, step_y, step_z, pack_bytes, scratch_bit;
+};
+
+PVGRID_WIDE_INLINE void setWideStepConstants(WideStepConstants& c) {
+  c.one = _mm512_set1_epi64(1);
+  c.step_y = _mm512_set1_epi64(std::int64_t(1) << kAxisBits);
+  c.step_z = _mm512_set1_epi64(std::int64_t(1) << (2 * kAxisBits));
+  // The bit number of lanes that mark nothing: the scratch word's first bit.
+  c.scratch_bit = _mm512_set1_epi64(std::int64_t(NearFieldMarks::kScratchWord) * 64);
+  // The cell's coordinates, 9 bits apart, packed 8 bits apart (NearFieldMarks::bitOf) by one
+  // byte shuffle: bytes 0-2 take the bits from 0, 9 and 18, the others zeros.
+  c.pack_bytes = _mm512_set1_epi64(0x2020202020120900);
+}
+
+/// One step of OctoMap's loop in eight lanes: the axis whose t is smallest (ties as OctoMap
+/// breaks them) takes its increment and its step; the other axes are left as they are.
+PVGRID_WIDE_INLINE void wideStep(__m512d& tx, __m512d& ty, __m512d& tz, __m512d dx, __m512d dy,
+                                 __m512d dz, __m512i& key, const WideStepConstants& c) {
+  const __mmask8 x_before_y = _mm512_cmp_pd_mask(tx, ty, _CMP_LT_OQ);
+  const __mmask8 x_before_z = _mm512_cmp_pd_mask(tx, tz, _CMP_LT_OQ);
+  const __mmask8 y_before_z = _mm512_cmp_pd_mask(ty, tz, _CMP_LT_OQ);
+  const __mmask8 mx = _kand_mask8(x_before_y, x_before_z);
+  const __mmask8 my = _kandn_mask8(x_before_y, y_before_z);
+  const __mmask8 mz = _knot_mask8(_kor_mask8(mx, my));
+  tx = _mm512_mask_add_pd(tx, mx, tx, dx);
+  ty = _mm512_mask_add_pd(ty, my, ty, dy);
+  tz = _mm512_mask_add_pd(tz, mz, tz, dz);
+  key = _mm512_add_epi64(
+      key, _mm512_mask_blend_epi64(mx, _mm512_mask_blend_epi64(my, c.step_z, c.step_y), c.one));
+}
+
+/// Stores the bit numbers of the lanes' cells (key ^ mirror, packed) in `bits`, the scratch
+/// word's bit for the lanes not in `mark`.
+PVGRID_WIDE_INLINE void storeWideBitNumbers(__m512i key, __m512i mirror, __mmask8 mark,
+                                            const WideStepConstants& c, std::int64_t* bits) {
+  const __m512i bit_number =
+      _mm512_multishift_epi64_epi8(c.pack_bytes, _mm512_xor_si512(key, mirror));
+  _mm512_store_si512(bits, _mm512_mask_blend_epi64(mark, c.scratch_bit, bit_number));
+}
+
 /// The eight lanes of the AVX-512 near pass between two hand-ons: their rays, which of them
 /// hold a ray, which ended (to be filled) and which visited their last cell.
 struct WideNearState {
@@ -137,17 +184,13 @@ struct WideNearState {
 __attribute__((target("avx512f,avx512dq,avx512vbmi,bmi2"))) void runWideNearLanes(
     const NearQueue& queue, std::uint64_t* const words, WideNearState& state) {
   constexpr int kWide = kMaxLanes;
-  const __m512i one = _mm512_set1_epi64(1);
-  const __m512i step_y = _mm512_set1_epi64(std::int64_t(1) << kAxisBits);
-  const __m512i step_z = _mm512_set1_epi64(std::int64_t(1) << (2 * kAxisBits));
+  WideStepConstants c;
+  setWideStepConstants(c);
   const __m512i guards = _mm512_set1_epi64(kFieldGuards);
-  // The bit number of lanes that mark nothing: the scratch word's first bit.
-  const __m512i scratch_bit = _mm512_set1_epi64(std::int64_t(NearFieldMarks::kScratchWord) * 64);
-  const __m512i pack_bytes = _mm512_set1_epi64(0x2020202020120900);
   // The bit numbers of the previous step, marked during the next one (and at the end), so that
   // a step's loads of them find values stored a step earlier.
   alignas(64) std::int64_t bit_numbers[kWide];
-  _mm512_store_si512(bit_numbers, scratch_bit);
+  _mm512_store_si512(bit_numbers, c.scratch_bit);
 
   NearLanes<kWide>& lanes = state.lanes;
   __m512d tx = _mm512_load_pd(lanes.tx);
@@ -192,30 +235,15 @@ __attribute__((target("avx512f,avx512dq,avx512vbmi,bmi2"))) void runWideNearLane
 
     ended = 0;
     while (ended == 0) {
-      const __mmask8 x_before_y = _mm512_cmp_pd_mask(tx, ty, _CMP_LT_OQ);
-      const __mmask8 x_before_z = _mm512_cmp_pd_mask(tx, tz, _CMP_LT_OQ);
-      const __mmask8 y_before_z = _mm512_cmp_pd_mask(ty, tz, _CMP_LT_OQ);
-      const __mmask8 mx = _kand_mask8(x_before_y, x_before_z);
-      const __mmask8 my = _kandn_mask8(x_before_y, y_before_z);
-      const __mmask8 mz = _knot_mask8(_kor_mask8(mx, my));
-      tx = _mm512_mask_add_pd(tx, mx, tx, dx);
-      ty = _mm512_mask_add_pd(ty, my, ty, dy);
-      tz = _mm512_mask_add_pd(tz, mz, tz, dz);
-      key = _mm512_add_epi64(
-          key, _mm512_mask_blend_epi64(mx, _mm512_mask_blend_epi64(my, step_z, step_y), one));
-
+      wideStep(tx, ty, tz, dx, dy, dz, key, c);
       const __mmask8 done = _kor_mask8(
           _mm512_cmp_pd_mask(_mm512_min_pd(_mm512_min_pd(tx, ty), tz), length, _CMP_GT_OQ),
           _mm512_cmpeq_epi64_mask(key, end));
       visit = _kandn_mask8(done, active);
       visited += static_cast<std::size_t>(__builtin_popcount(_cvtmask8_u32(visit)));
       const __mmask8 mark = _kand_mask8(visit, _mm512_testn_epi64_mask(key, guards));
-      // The cell's coordinates, 9 bits apart, packed 8 bits apart (NearFieldMarks::bitOf) by
-      // one byte shuffle: bytes 0-2 take the bits from 0, 9 and 18, the others zeros.
-      const __m512i bit_number =
-          _mm512_multishift_epi64_epi8(pack_bytes, _mm512_xor_si512(key, mirror));
       markBitNumbers<kWide>(words, bit_numbers);
-      _mm512_store_si512(bit_numbers, _mm512_mask_blend_epi64(mark, scratch_bit, bit_number));
+      storeWideBitNumbers(key, mirror, mark, c, bit_numbers);
       ended = _kandn_mask8(mark, active);
     }
     // A lane that stepped out of the cube visits the cell outside: it is handed on.
@@ -241,29 +269,22 @@ __attribute__((target("avx512f,avx512dq,avx512vbmi,bmi2"))) void runWideNearLane
   state.visited = visited;
 }
 
-/// The rays of known length (CountedNearQueue) in eight lanes: each run of the loop lasts until
-/// the first of the lanes' rays has visited its last cell, so the steps need none of the end
-/// tests of runWideNearLanes (end cell, length, leaving the cube: a ray's cells lie between its
-/// first and end cells, in the cube). The steps themselves are runWideNearLanes'.
-__attribute__((target("avx512f,avx512dq,avx512vbmi,bmi2"))) void runCountedNearLanes(
-    const CountedNearQueue& queue, std::uint64_t* const words) {
-  const __m512i one = _mm512_set1_epi64(1);
-  const __m512i step_y = _mm512_set1_epi64(std::int64_t(1) << kAxisBits);
-  const __m512i step_z = _mm512_set1_epi64(std::int64_t(1) << (2 * kAxisBits));
-  const __m512i scratch_bit = _mm512_set1_epi64(std::int64_t(NearFieldMarks::kScratchWord) * 64);
-  const __m512i pack_bytes = _mm512_set1_epi64(0x2020202020120900);
-  alignas(64) std::int64_t bit_numbers[kMaxLanes];
-  _mm512_store_si512(bit_numbers, scratch_bit);
-
-  // Lanes without a ray step on zeros and mark the scratch word.
-  __m512d tx = _mm512_setzero_pd(), ty = _mm512_setzero_pd(), tz = _mm512_setzero_pd();
-  __m512d dx = _mm512_setzero_pd(), dy = _mm512_setzero_pd(), dz = _mm512_setzero_pd();
-  __m512i key = _mm512_setzero_si512(), mirror = _mm512_setzero_si512();
-  __m512i remaining = _mm512_setzero_si512();
+/// Eight lanes of rays of known length (runCountedNearLanes): their DDA states, the cells each
+/// lane's ray has left, which lanes hold a ray and which have ended.
+struct CountedGroup {
+  __m512d tx, ty, tz, dx, dy, dz;
+  __m512i key, mirror, remaining;
   __mmask8 active = 0;
   __mmask8 ended = 0xff;
-  std::size_t next = 0;
-  for (;;) {
+
+  /// Lanes without a ray: zeros, so they step on defined values (and mark the scratch word).
+  PVGRID_WIDE_INLINE void clear() {
+    tx = ty = tz = dx = dy = dz = _mm512_setzero_pd();
+    key = mirror = remaining = _mm512_setzero_si512();
+  }
+
+  /// The ended lanes take the next rays of the queue from `next` (as many as are left).
+  PVGRID_WIDE_INLINE void fill(const CountedNearQueue& queue, std::size_t& next) {
     const std::size_t wanted = std::size_t(__builtin_popcount(_cvtmask8_u32(ended)));
     const std::size_t left_in_queue = queue.size - next;
     const __mmask8 fill =
@@ -281,32 +302,60 @@ __attribute__((target("avx512f,avx512dq,avx512vbmi,bmi2"))) void runCountedNearL
     remaining = _mm512_mask_expandloadu_epi64(remaining, fill, queue.remaining.data() + next);
     next += std::size_t(__builtin_popcount(_cvtmask8_u32(fill)));
     active = _kor_mask8(_kandn_mask8(ended, active), fill);
-    if (active == 0)
-      break;
+    ended = 0;
+  }
 
-    // Every queued ray has a cell left to visit, so a run has at least one step.
-    const std::int64_t run = _mm512_mask_reduce_min_epi64(active, remaining);
+  /// Takes `run` cells off every lane's rest and marks the lanes whose rays are then done.
+  PVGRID_WIDE_INLINE void advance(std::int64_t run) {
     remaining = _mm512_sub_epi64(remaining, _mm512_set1_epi64(run));
     ended = _kand_mask8(active, _mm512_cmpeq_epi64_mask(remaining, _mm512_setzero_si512()));
+  }
+
+  /// One step of every lane; the bit numbers of the new cells go to `bits`.
+  PVGRID_WIDE_INLINE void step(const WideStepConstants& c, std::int64_t* bits) {
+    wideStep(tx, ty, tz, dx, dy, dz, key, c);
+    storeWideBitNumbers(key, mirror, active, c, bits);
+  }
+};
+
+/// The rays of known length (CountedNearQueue) in two groups of eight lanes, stepped together
+/// so that their dependency chains (compare, mask, masked add) overlap: each run of the loop
+/// lasts until the first of the lanes' rays has visited its last cell, so the steps need none
+/// of the end tests of runWideNearLanes (end cell, length, leaving the cube: a ray's cells lie
+/// between its first and end cells, in the cube). The steps themselves are runWideNearLanes'.
+__attribute__((target("avx512f,avx512dq,avx512vbmi,bmi2"))) void runCountedNearLanes(
+    const CountedNearQueue& queue, std::uint64_t* const words) {
+  WideStepConstants c;
+  setWideStepConstants(c);
+  // The bit numbers of the previous step of both groups, marked during the next step.
+  alignas(64) std::int64_t bit_numbers[2 * kMaxLanes];
+  _mm512_store_si512(bit_numbers, c.scratch_bit);
+  _mm512_store_si512(bit_numbers + kMaxLanes, c.scratch_bit);
+
+  CountedGroup a;
+  CountedGroup b;
+  a.clear();
+  b.clear();
+  std::size_t next = 0;
+  for (;;) {
+    if (a.ended != 0)
+      a.fill(queue, next);
+    if (b.ended != 0)
+      b.fill(queue, next);
+    if (_kor_mask8(a.active, b.active) == 0)
+      break;
+    // Every queued ray has a cell left to visit, so a run has at least one step.
+    const std::int64_t run = std::min(_mm512_mask_reduce_min_epi64(a.active, a.remaining),
+                                      _mm512_mask_reduce_min_epi64(b.active, b.remaining));
+    a.advance(run);
+    b.advance(run);
     for (std::int64_t i = 0; i < run; ++i) {
-      const __mmask8 x_before_y = _mm512_cmp_pd_mask(tx, ty, _CMP_LT_OQ);
-      const __mmask8 x_before_z = _mm512_cmp_pd_mask(tx, tz, _CMP_LT_OQ);
-      const __mmask8 y_before_z = _mm512_cmp_pd_mask(ty, tz, _CMP_LT_OQ);
-      const __mmask8 mx = _kand_mask8(x_before_y, x_before_z);
-      const __mmask8 my = _kandn_mask8(x_before_y, y_before_z);
-      const __mmask8 mz = _knot_mask8(_kor_mask8(mx, my));
-      tx = _mm512_mask_add_pd(tx, mx, tx, dx);
-      ty = _mm512_mask_add_pd(ty, my, ty, dy);
-      tz = _mm512_mask_add_pd(tz, mz, tz, dz);
-      key = _mm512_add_epi64(
-          key, _mm512_mask_blend_epi64(mx, _mm512_mask_blend_epi64(my, step_z, step_y), one));
-      const __m512i bit_number =
-          _mm512_multishift_epi64_epi8(pack_bytes, _mm512_xor_si512(key, mirror));
-      markBitNumbers<kMaxLanes>(words, bit_numbers);
-      _mm512_store_si512(bit_numbers, _mm512_mask_blend_epi64(active, scratch_bit, bit_number));
+      markBitNumbers<2 * kMaxLanes>(words, bit_numbers);
+      a.step(c, bit_numbers);
+      b.step(c, bit_numbers + kMaxLanes);
     }
   }
-  markBitNumbers<kMaxLanes>(words, bit_numbers);
+  markBitNumbers<2 * kMaxLanes>(words, bit_numbers);
 }
 
 }  // namespace
@@ -331,6 +380,7 @@ void traceNearInLanesAvx512(LaneFeeder& feeder) {
   feeder.addSteps(state.visited);
 }
 #pragma GCC diagnostic pop
+#undef PVGRID_WIDE_INLINE
 
 }  // namespace pvgrid::detail
 
