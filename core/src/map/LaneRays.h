@@ -58,13 +58,15 @@ struct NearQueue {
 struct CountedNearQueue {
   std::vector<double> tx, ty, tz, dx, dy, dz;
   std::vector<std::int64_t> key, mirror, remaining;
-  /// Rays queued.
+  /// Rays queued, and the sum of their `remaining`.
   std::size_t size = 0;
+  std::size_t cells = 0;
 
   /// Makes room for n rays and empties the queue.
   void reset(std::size_t n) {
     reserveQueueFields(n, &tx, &ty, &tz, &dx, &dy, &dz, &key, &mirror, &remaining);
     size = 0;
+    cells = 0;
   }
 };
 

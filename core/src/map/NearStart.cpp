@@ -195,7 +195,8 @@ __attribute__((target("avx512f,avx512dq"))) void LaneFeeder::startNearInLanesAvx
                          _mm512_and_si512(_mm512_srli_epi64(apart, 2 * kAxisBits), field)));
     // The cells before the end cell; a ray whose end cell is next to its first one visits none.
     const __m512i remaining = _mm512_sub_epi64(steps, _mm512_set1_epi64(1));
-    counted_steps_ += std::size_t(_mm512_mask_reduce_add_epi64(counted, remaining));
+    const std::size_t counted_cells = std::size_t(_mm512_mask_reduce_add_epi64(counted, remaining));
+    counted_steps_ += counted_cells;
     const __mmask8 queued =
         _kand_mask8(counted, _mm512_cmpgt_epi64_mask(remaining, _mm512_setzero_si512()));
     const __mmask8 checked = _kandn_mask8(counted, inside);
@@ -221,6 +222,7 @@ __attribute__((target("avx512f,avx512dq"))) void LaneFeeder::startNearInLanesAvx
                           _mm512_maskz_compress_epi64(queued, packed_mirror));
       _mm512_storeu_si512(cq.remaining.data() + at, _mm512_maskz_compress_epi64(queued, remaining));
       cq.size = at + std::size_t(__builtin_popcount(_cvtmask8_u32(queued)));
+      cq.cells += counted_cells;
     }
     if (checked != 0) {
       const std::size_t at = q.size;

@@ -273,14 +273,14 @@ __attribute__((target("avx512f,avx512dq,avx512vbmi,bmi2"))) void runWideNearLane
 /// lane's ray has left, which lanes hold a ray and which have ended.
 struct CountedGroup {
   __m512d tx, ty, tz, dx, dy, dz;
-  __m512i key, mirror, remaining;
+  __m512i key, mirror, remaining, left;
   __mmask8 active = 0;
   __mmask8 ended = 0xff;
 
   /// Lanes without a ray: zeros, so they step on defined values (and mark the scratch word).
   PVGRID_WIDE_INLINE void clear() {
     tx = ty = tz = dx = dy = dz = _mm512_setzero_pd();
-    key = mirror = remaining = _mm512_setzero_si512();
+    key = mirror = remaining = left = _mm512_setzero_si512();
   }
 
   /// The ended lanes take the next rays of the queue from `next` (as many as are left).
@@ -307,14 +307,18 @@ struct CountedGroup {
 
   /// Takes `run` cells off every lane's rest and marks the lanes whose rays are then done.
   PVGRID_WIDE_INLINE void advance(std::int64_t run) {
+    left = remaining;
     remaining = _mm512_sub_epi64(remaining, _mm512_set1_epi64(run));
-    ended = _kand_mask8(active, _mm512_cmpeq_epi64_mask(remaining, _mm512_setzero_si512()));
+    ended = _kand_mask8(active, _mm512_cmple_epi64_mask(remaining, _mm512_setzero_si512()));
   }
 
   /// One step of every lane; the bit numbers of the new cells go to `bits`.
   PVGRID_WIDE_INLINE void step(const WideStepConstants& c, std::int64_t* bits) {
     wideStep(tx, ty, tz, dx, dy, dz, key, c);
-    storeWideBitNumbers(key, mirror, active, c, bits);
+    const __mmask8 mark =
+        _kand_mask8(active, _mm512_cmpgt_epi64_mask(left, _mm512_setzero_si512()));
+    left = _mm512_sub_epi64(left, c.one);
+    storeWideBitNumbers(key, mirror, mark, c, bits);
   }
 };
 
@@ -332,6 +336,14 @@ __attribute__((target("avx512f,avx512dq,avx512vbmi,bmi2"))) void runCountedNearL
   _mm512_store_si512(bit_numbers, c.scratch_bit);
   _mm512_store_si512(bit_numbers + kMaxLanes, c.scratch_bit);
 
+  // A run goes on `slack` steps past the first ray's end, the lanes whose rays have ended
+  // marking nothing, so that one refill serves several rays: leaving the loop costs about as
+  // much as 45 idle lane steps. About a sixth of the queue's mean ray (12 steps for the sample
+  // room at 5 cm, 3 at 20 cm) measured best.
+  const std::int64_t slack = queue.size == 0
+                                 ? 0
+                                 : std::clamp(std::int64_t(queue.cells / queue.size) / 6,
+                                              std::int64_t(1), std::int64_t(16));
   CountedGroup a;
   CountedGroup b;
   a.clear();
@@ -346,7 +358,8 @@ __attribute__((target("avx512f,avx512dq,avx512vbmi,bmi2"))) void runCountedNearL
       break;
     // Every queued ray has a cell left to visit, so a run has at least one step.
     const std::int64_t run = std::min(_mm512_mask_reduce_min_epi64(a.active, a.remaining),
-                                      _mm512_mask_reduce_min_epi64(b.active, b.remaining));
+                                      _mm512_mask_reduce_min_epi64(b.active, b.remaining)) +
+                             slack;
     a.advance(run);
     b.advance(run);
     for (std::int64_t i = 0; i < run; ++i) {
