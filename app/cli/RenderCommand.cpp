@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -217,6 +218,11 @@ int runRender(const ParsedArgs& args) {
     std::filesystem::create_directories(*out, ec);
     if (!std::filesystem::is_directory(*out))
       throw FileError(*out, "create folder", ec.message());
+    // The images are written as one set: a failure at any step leaves the folder as it was.
+    AtomicFileSet images;
+    std::ostringstream written;  // printed once every image is in place
+    for (int k = 0; k <= last; ++k)
+      checkWritableFile((std::filesystem::path(*out) / stepImageName(k)).string());
     for (int k = 0; k <= last; ++k) {
       step_to(k, state);
       data.stops = {static_cast<std::size_t>(k)};
@@ -225,11 +231,15 @@ int runRender(const ParsedArgs& args) {
           views, data, options,
           side_by_side ? std::optional<std::size_t>(static_cast<std::size_t>(k)) : std::nullopt);
       const std::string path = (std::filesystem::path(*out) / stepImageName(k)).string();
-      renderSideBySideToPng(scenes, render, path);
+      images.stageByPath(path, [&](const std::string& temporary) {
+        renderSideBySideToPng(scenes, render, temporary);
+      });
       progress.finish();
-      std::cout << "wrote " << path << " (" << render.width << "x" << render.height << ", "
-                << scenes.size() << (scenes.size() == 1 ? " view" : " views") << ")\n";
+      written << "wrote " << path << " (" << render.width << "x" << render.height << ", "
+              << scenes.size() << (scenes.size() == 1 ? " view" : " views") << ")\n";
     }
+    images.commit();
+    std::cout << written.str();
     // Images of later steps from an earlier run stay (they are not pvgrid's to delete): say so.
     int stale = 0;
     while (std::filesystem::exists(std::filesystem::path(*out) / stepImageName(last + 1 + stale)))

@@ -12,7 +12,6 @@
 #include "Commands.h"
 #include "TerminalProgress.h"
 #include "pvgrid/Error.h"
-#include "pvgrid/io/AtomicFile.h"
 #include "pvgrid/io/DatasetManifest.h"
 #include "pvgrid/io/SceneJson.h"
 #include "pvgrid/sim/Simulator.h"
@@ -88,7 +87,7 @@ int runSimulate(const ParsedArgs& args) {
                           "': its \"stops\" list is empty (a scene file may omit stops, but "
                           "simulating needs at least one)");
   }
-  checkWritableFolder(out);  // before the ray casting
+  checkDatasetWritable(out, scene.stops.size());  // before the ray casting
   TerminalProgress progress;
   const Dataset dataset = simulateDataset(scene, options, progress);
   progress.update(1.0, "writing dataset");

@@ -335,6 +335,26 @@ class TestExportCommand : public QObject {
              qPrintable(steps.err));
     QVERIFY(readAll(victim.toStdString()) == before);
   }
+  void renderStepsWritesAllImagesOrNone() {
+    // A folder in the way of one step's image: refused before any image is written, and the
+    // images of an earlier run stay as they were.
+    const QString data = QString::fromStdString(pvgrid::test::sourcePath("sample_data/box-room"));
+    const QString folder = dir_ + "/steps-all-or-none";
+    QDir(folder).removeRecursively();
+    QVERIFY(QDir().mkpath(folder + "/step_001.png"));
+    {
+      QFile earlier(folder + "/step_000.png");
+      QVERIFY(earlier.open(QIODevice::WriteOnly));
+      earlier.write("an earlier image");
+    }
+    const CliRun run = runPvgrid({"render", data, "--steps", "--stop", "2", "--resolution", "0.2",
+                                  "--size", "64x48", "--out", folder});
+    QCOMPARE(run.exit_code, 1);
+    QVERIFY2(run.err.contains("step_001.png': it is a folder"), qPrintable(run.err));
+    QCOMPARE(readAll((folder + "/step_000.png").toStdString()), std::string("an earlier image"));
+    QVERIFY(!QFileInfo::exists(folder + "/step_002.png"));
+    QCOMPARE(QDir(folder).entryList(QDir::Files | QDir::NoDotAndDotDot).size(), 1);
+  }
 };
 
 QTEST_APPLESS_MAIN(TestExportCommand)

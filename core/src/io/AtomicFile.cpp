@@ -104,8 +104,12 @@ void checkWritableFolder(const std::string& path) {
   }
 }
 
-void writeFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write,
-                         bool binary) {
+namespace {
+
+/// Writes `path`'s new content through `write` into a new temporary file beside it and returns
+/// the temporary's path; on failure removes it and throws.
+fs::path writeTemporary(const std::string& path, const std::function<void(std::ostream&)>& write,
+                        bool binary) {
   checkWritableFile(path);
   const fs::path temp = temporaryPathFor(path);
   try {
@@ -123,11 +127,12 @@ void writeFileAtomically(const std::string& path, const std::function<void(std::
     removeQuietly(temp);
     throw;
   }
-  commit(temp, path);
+  return temp;
 }
 
-void writeFileAtomicallyByPath(const std::string& path,
-                               const std::function<void(const std::string&)>& write) {
+/// writeTemporary for writers that need a file name instead of a stream.
+fs::path writeTemporaryByPath(const std::string& path,
+                              const std::function<void(const std::string&)>& write) {
   checkWritableFile(path);
   const fs::path temp = temporaryPathFor(path);
   {
@@ -146,7 +151,49 @@ void writeFileAtomicallyByPath(const std::string& path,
     removeQuietly(temp);
     throw;
   }
-  commit(temp, path);
+  return temp;
+}
+
+}  // namespace
+
+void writeFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write,
+                         bool binary) {
+  commit(writeTemporary(path, write, binary), path);
+}
+
+void writeFileAtomicallyByPath(const std::string& path,
+                               const std::function<void(const std::string&)>& write) {
+  commit(writeTemporaryByPath(path, write), path);
+}
+
+AtomicFileSet::~AtomicFileSet() {
+  for (const auto& [temp, target] : staged_)
+    removeQuietly(temp);
+}
+
+void AtomicFileSet::stage(const std::string& path, const std::function<void(std::ostream&)>& write,
+                          bool binary) {
+  staged_.emplace_back(writeTemporary(path, write, binary), path);
+}
+
+void AtomicFileSet::stageByPath(const std::string& path,
+                                const std::function<void(const std::string&)>& write) {
+  staged_.emplace_back(writeTemporaryByPath(path, write), path);
+}
+
+void AtomicFileSet::commit() {
+  // Each rename takes its temporary out of the set first, so a failure leaves only the ones
+  // not yet renamed for the destructor to remove.
+  std::vector<std::pair<fs::path, std::string>> staged;
+  staged.swap(staged_);
+  for (std::size_t i = 0; i < staged.size(); ++i) {
+    try {
+      ::pvgrid::commit(staged[i].first, staged[i].second);
+    } catch (...) {
+      staged_.assign(staged.begin() + std::ptrdiff_t(i) + 1, staged.end());
+      throw;
+    }
+  }
 }
 
 }  // namespace pvgrid

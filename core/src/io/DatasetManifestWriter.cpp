@@ -1,6 +1,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "JsonSupport.h"
 #include "SensorJson.h"
@@ -23,6 +24,19 @@ std::string stopFileName(std::size_t k) {
 
 }  // namespace
 
+void checkDatasetWritable(const std::string& folder, std::size_t stops) {
+  checkWritableFolder(folder);
+  std::vector<std::string> names = {"dataset.json", "scene.json"};
+  for (std::size_t k = 0; k < stops; ++k)
+    names.push_back(stopFileName(k));
+  std::error_code ec;
+  for (const std::string& name : names) {
+    const fs::path path = fs::path(folder) / name;
+    if (fs::is_directory(path, ec))
+      throw FileError(path.string(), "write", "it is a folder");
+  }
+}
+
 void writeDataset(const std::string& folder, const Dataset& dataset) {
   if (dataset.stops.empty()) {
     throw InvalidArgument("cannot write dataset '" + folder + "': it has no stops");
@@ -33,6 +47,7 @@ void writeDataset(const std::string& folder, const Dataset& dataset) {
                             " holds a cloud, not a sweep");
     }
   }
+  checkDatasetWritable(folder, dataset.stops.size());
   std::error_code ec;
   fs::create_directories(folder, ec);
   if (!fs::is_directory(folder))
@@ -43,8 +58,15 @@ void writeDataset(const std::string& folder, const Dataset& dataset) {
   root["version"] = 1;
   root["name"] = dataset.name;
   root["sensor"] = io::sensorToJson(dataset.sensor);
+  // The files are written as one set: until all of them are written, none of an existing
+  // dataset in the folder is replaced (a failed write leaves it as it was).
+  AtomicFileSet files;
+  const auto stageText = [&files](const std::string& path, const std::string& text) {
+    files.stage(
+        path, [&](std::ostream& out) { out.write(text.data(), text.size()); }, true);
+  };
   if (dataset.scene) {
-    writeSceneJson((fs::path(folder) / "scene.json").string(), *dataset.scene);
+    stageText((fs::path(folder) / "scene.json").string(), sceneJsonText(*dataset.scene));
     root["scene"] = "scene.json";
   }
   root["stops"] = nlohmann::ordered_json::array();
@@ -52,7 +74,8 @@ void writeDataset(const std::string& folder, const Dataset& dataset) {
     const Stop& stop = dataset.stops[k];
     const Sweep& sweep = std::get<Sweep>(stop.data);
     const std::string file = stopFileName(k);
-    writeSweepCsv((fs::path(folder) / file).string(), sweep, dataset.sensor);
+    const std::string path = (fs::path(folder) / file).string();
+    stageText(path, sweepCsvText(sweep, dataset.sensor, path));
     nlohmann::ordered_json j;
     j["name"] = stop.name;
     j["sweep"] = file;
@@ -67,10 +90,9 @@ void writeDataset(const std::string& folder, const Dataset& dataset) {
       j["pose_final"] = io::poseToJson(*sweep.pose_final);
     root["stops"].push_back(std::move(j));
   }
-  // The manifest goes last: a reader never sees it naming files that are not written yet.
-  const std::string text = root.dump(2) + "\n";
-  writeFileAtomically((fs::path(folder) / "dataset.json").string(),
-                      [&](std::ostream& out) { out.write(text.data(), text.size()); }, true);
+  // The manifest is renamed last: a reader never sees it naming files that are not written yet.
+  stageText((fs::path(folder) / "dataset.json").string(), root.dump(2) + "\n");
+  files.commit();
 }
 
 }  // namespace pvgrid

@@ -117,7 +117,7 @@ Scene readSceneJson(const std::string& path) {
   return parseSceneJson(io::readFileBytes(path), path);
 }
 
-void writeSceneJson(const std::string& path, const Scene& scene) {
+std::string sceneJsonText(const Scene& scene) {
   nlohmann::ordered_json root;
   if (scene.room) {
     root["room"] = {{"min", io::vectorToJson(scene.room->min)},
@@ -138,7 +138,11 @@ void writeSceneJson(const std::string& path, const Scene& scene) {
   root["noise"] = {{"range_sigma_m", scene.noise.range_sigma},
                    {"odometry_epsilon", scene.noise.odometry_epsilon},
                    {"dropout", scene.noise.dropout}};
-  const std::string text = root.dump(2) + "\n";
+  return root.dump(2) + "\n";
+}
+
+void writeSceneJson(const std::string& path, const Scene& scene) {
+  const std::string text = sceneJsonText(scene);
   writeFileAtomically(
       path, [&](std::ostream& out) { out.write(text.data(), text.size()); }, true);
 }

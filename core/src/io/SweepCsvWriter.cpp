@@ -53,7 +53,9 @@ void appendRange(std::string& out, float range, const SensorModel& sensor, const
   }
 }
 
-std::string sweepText(const Sweep& sweep, const SensorModel& sensor, const std::string& path) {
+}  // namespace
+
+std::string sweepCsvText(const Sweep& sweep, const SensorModel& sensor, const std::string& path) {
   const bool intensities = checkShape(sweep, sensor, path);
   std::string out = "# pvgrid-sweep 1\n";
   out += "# beams=" + std::to_string(sensor.beams) + "\n";
@@ -92,10 +94,8 @@ std::string sweepText(const Sweep& sweep, const SensorModel& sensor, const std::
   return out;
 }
 
-}  // namespace
-
 void writeSweepCsv(const std::string& path, const Sweep& sweep, const SensorModel& sensor) {
-  const std::string text = sweepText(sweep, sensor, path);
+  const std::string text = sweepCsvText(sweep, sensor, path);
   writeFileAtomically(
       path, [&](std::ostream& out) { out.write(text.data(), text.size()); }, true);
 }

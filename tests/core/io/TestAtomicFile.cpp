@@ -68,6 +68,44 @@ class TestAtomicFile : public QObject {
             std::string::npos);
     QCOMPARE(test::readBytes(dir + "/plain"), std::string("x"));
   }
+  void aSetChangesNoTargetUntilItIsCommitted() {
+    const std::string dir = test::temporaryDirectory("atomic-set");
+    test::writeText(dir + "/a.txt", "old a");
+    test::writeText(dir + "/b.txt", "old b");
+    {
+      // The third file fails: the set is dropped, both targets keep their content.
+      AtomicFileSet set;
+      set.stage(dir + "/a.txt", [](std::ostream& out) { out << "new a"; });
+      set.stageByPath(dir + "/b.txt",
+                      [](const std::string& temp) { test::writeText(temp, "new b"); });
+      QVERIFY_EXCEPTION_THROWN(
+          set.stage(dir + "/c.txt", [](std::ostream&) { throw std::runtime_error("c"); }),
+          std::runtime_error);
+      QCOMPARE(test::readBytes(dir + "/a.txt"), std::string("old a"));
+    }
+    QCOMPARE(test::readBytes(dir + "/a.txt"), std::string("old a"));
+    QCOMPARE(test::readBytes(dir + "/b.txt"), std::string("old b"));
+    QCOMPARE(fileCount(dir), std::size_t(2));
+    // A folder in the way of a target is refused when it is staged.
+    std::filesystem::create_directory(dir + "/d.txt");
+    {
+      AtomicFileSet set;
+      set.stage(dir + "/a.txt", [](std::ostream& out) { out << "new a"; });
+      QVERIFY_EXCEPTION_THROWN(set.stage(dir + "/d.txt", [](std::ostream& out) { out << "d"; }),
+                               FileError);
+    }
+    QCOMPARE(test::readBytes(dir + "/a.txt"), std::string("old a"));
+    std::filesystem::remove(dir + "/d.txt");
+    // Committed: every target replaced, no temporary left.
+    AtomicFileSet set;
+    set.stage(dir + "/a.txt", [](std::ostream& out) { out << "new a"; });
+    set.stage(dir + "/c.txt", [](std::ostream& out) { out << "new c"; });
+    set.commit();
+    QCOMPARE(test::readBytes(dir + "/a.txt"), std::string("new a"));
+    QCOMPARE(test::readBytes(dir + "/b.txt"), std::string("old b"));
+    QCOMPARE(test::readBytes(dir + "/c.txt"), std::string("new c"));
+    QCOMPARE(fileCount(dir), std::size_t(3));
+  }
   void byPathVariantRenamesWhatWasWritten() {
     const std::string dir = test::temporaryDirectory("atomic-bypath");
     writeFileAtomicallyByPath(dir + "/g.bin",

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <map>
 
 #include "IoTestMain.h"
 #include "IoTestSupport.h"
@@ -125,6 +126,36 @@ class TestDatasetManifest : public QObject {
     }
     const std::string manifest = test::readBytes(base + "/a/dataset.json");
     QVERIFY(manifest.rfind("{\n  \"format\": \"pvgrid-dataset\",\n  \"version\": 1,", 0) == 0);
+  }
+  void aFailedRewriteLeavesTheOldDatasetAsItWas() {
+    // A dataset written over an older one: when one of its files cannot be written (a folder in
+    // the way of stop_02.csv, or a sweep that does not fit the sensor, found after the others
+    // were written), none of the folder's files may change, and no temporary file stays.
+    const std::string folder = test::temporaryDirectory("manifest-rewrite") + "/data";
+    writeDataset(folder, makeDataset());
+    const auto snapshot = [&] {
+      std::map<std::string, std::string> files;
+      for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+        files[entry.path().filename().string()] =
+            entry.is_directory() ? std::string("<folder>") : test::readBytes(entry.path().string());
+      }
+      return files;
+    };
+    Dataset other = makeDataset();
+    other.name = "another";
+    other.stops.push_back(other.stops.back());                        // a stop_03.csv too
+    std::get<Sweep>(other.stops[2].data).lines[0].ranges.pop_back();  // stop 2 does not fit
+    const auto before = snapshot();
+    QVERIFY_EXCEPTION_THROWN(writeDataset(folder, other), InvalidArgument);
+    QVERIFY(snapshot() == before);
+
+    std::filesystem::remove(folder + "/stop_02.csv");
+    std::filesystem::create_directory(folder + "/stop_02.csv");
+    const auto with_folder = snapshot();
+    QVERIFY_EXCEPTION_THROWN(checkDatasetWritable(folder, 3), FileError);
+    QVERIFY_EXCEPTION_THROWN(writeDataset(folder, makeDataset()), FileError);
+    QVERIFY(snapshot() == with_folder);
+    checkDatasetWritable(folder, 2);  // stops 0 and 1 only: nothing in the way
   }
   void sensorKeysAreOptional() {
     const std::string folder = test::temporaryDirectory("manifest-defaults");

@@ -1,8 +1,6 @@
 #include "pvgrid/scene/Image.h"
 
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
 
 #include <vtkImageData.h>
 #include <vtkNew.h>
@@ -12,6 +10,7 @@
 #include <vtkUnsignedCharArray.h>
 
 #include "pvgrid/Error.h"
+#include "pvgrid/io/AtomicFile.h"
 
 namespace pvgrid {
 
@@ -37,24 +36,12 @@ void writePng(const RgbImage& image, const std::string& path) {
   if (!bytes || bytes->GetNumberOfValues() == 0)
     throw FileError(path, "encode", "PNG encoder");
 
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out)
-      throw FileError(path, "open", "cannot create " + temporary);
-    out.write(reinterpret_cast<const char*>(bytes->GetPointer(0)), bytes->GetNumberOfValues());
-    out.flush();
-    if (!out) {
-      std::remove(temporary.c_str());
-      throw FileError(path, "write");
-    }
-  }
-  std::error_code error;
-  std::filesystem::rename(temporary, path, error);
-  if (error) {
-    std::remove(temporary.c_str());
-    throw FileError(path, "rename", error.message());
-  }
+  writeFileAtomically(
+      path,
+      [&](std::ostream& out) {
+        out.write(reinterpret_cast<const char*>(bytes->GetPointer(0)), bytes->GetNumberOfValues());
+      },
+      true);
 }
 
 RgbImage readPng(const std::string& path) {

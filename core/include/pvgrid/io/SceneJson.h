@@ -17,4 +17,7 @@ Scene parseSceneJson(const std::string& text, const std::string& path);
 /// Writes a scene file atomically.
 void writeSceneJson(const std::string& path, const Scene& scene);
 
+/// The text writeSceneJson writes.
+std::string sceneJsonText(const Scene& scene);
+
 }  // namespace pvgrid

@@ -18,4 +18,8 @@ Sweep readSweepCsv(const std::string& path, SensorModel& sensor);
 /// Writes a sweep CSV (ranges in metres with millimetre resolution, no-return as 0), atomically.
 void writeSweepCsv(const std::string& path, const Sweep& sweep, const SensorModel& sensor);
 
+/// The text writeSweepCsv writes; throws InvalidArgument naming `path` for a sweep that does not
+/// fit the sensor (line widths, negative ranges).
+std::string sweepCsvText(const Sweep& sweep, const SensorModel& sensor, const std::string& path);
+
 }  // namespace pvgrid
