@@ -110,23 +110,34 @@ int runBench(const ParsedArgs& args) {
     check.validate();
   }
   std::vector<int> threads;
-  for (double t : numberListOf(args, "threads", {1})) {
-    if (t < 1 || t > 256 || std::floor(t) != t)
-      throw InvalidArgument("--threads: expected whole numbers 1 to 256");
-    threads.push_back(static_cast<int>(t));
+  for (const std::string& text : args.valuesOf("threads")) {
+    for (const std::string& item : splitCommaList(text, "--threads")) {
+      const long long t = parseWholeNumber(item, "--threads");
+      if (t < 1 || t > 256)
+        throw InvalidArgument("--threads: expected whole numbers 1 to 256, found '" + item + "'");
+      threads.push_back(static_cast<int>(t));
+    }
   }
+  if (threads.empty())
+    threads.push_back(1);
 #ifndef PVGRID_CLI_WITH_OCTOMAP_BENCH
   throw InvalidArgument("this pvgrid was built without OctoMap (PVGRID_WITH_OCTOMAP=OFF)");
 #else
   bench::BenchRunOptions run;
-  if (const auto runs = args.integer("runs"))
+  // Whole numbers checked before they are narrowed to int (4294967298 must not become 2).
+  constexpr long long kMaxRuns = 100000;
+  if (const auto runs = args.integer("runs")) {
+    if (*runs < 1 || *runs > kMaxRuns)
+      throw InvalidArgument("--runs: expected 1 to 100000, found '" + *args.value("runs") + "'");
     run.runs = static_cast<int>(*runs);
-  if (run.runs < 1)
-    throw InvalidArgument("--runs: expected at least 1");
-  if (const auto runs = args.integer("octomap-runs"))
+  }
+  if (const auto runs = args.integer("octomap-runs")) {
+    if (*runs < 0 || *runs > kMaxRuns) {
+      throw InvalidArgument("--octomap-runs: expected 0 to 100000, found '" +
+                            *args.value("octomap-runs") + "'");
+    }
     run.octomap_runs = static_cast<int>(*runs);
-  if (run.octomap_runs < -1)
-    throw InvalidArgument("--octomap-runs: expected 0 or more");
+  }
   if (const auto m = args.number("max-range")) {
     if (!(*m > 0.0))
       throw InvalidArgument("--max-range: expected a positive length in metres");
@@ -201,7 +212,9 @@ Command benchCommand() {
       {"resolution", "R", "cell edge(s) in metres; repeatable, comma-separated", true},
       {"threads", "N", "pvgrid worker threads; repeatable, comma-separated (default 1)", true},
       {"runs", "N", "timed runs per side after a warm-up (default 5)"},
-      {"octomap-runs", "N", "timed OctoMap runs (default: as --runs)"},
+      {"octomap-runs", "N",
+       "timed OctoMap runs (default: as --runs; 0: OctoMap's map is built once for the cell "
+       "comparison but not timed, octomap_ms and speedup are null)"},
       {"max-range", "M", "cut beams longer than M metres on both sides"},
       {"origin", "X,Y,Z", "sensor position of a single cloud (default 0,0,0)"},
       {"measure-rss", "", "also build each map in a child process, report peak RSS"},

@@ -51,22 +51,26 @@ std::optional<double> ParsedArgs::number(const std::string& name) const {
   return parseDecimal(*text, "--" + name);
 }
 
+long long parseWholeNumber(const std::string& text, const std::string& option) {
+  // Plain digits are read exactly (a double would round seeds above 2^53).
+  long long exact = 0;
+  const char* first = text.data();
+  const char* last = first + text.size();
+  if (first != last && *first == '+' && last - first > 1 && first[1] != '-')
+    ++first;
+  const auto [end, error] = std::from_chars(first, last, exact);
+  if (!text.empty() && end == last && error == std::errc())
+    return exact;
+  if (end == last && error == std::errc::result_out_of_range)
+    throw InvalidArgument(option + ": '" + text + "' is too large a whole number");
+  throw InvalidArgument(option + ": expected a whole number, found '" + text + "'");
+}
+
 std::optional<long long> ParsedArgs::integer(const std::string& name) const {
   const auto text = value(name);
   if (!text)
     return std::nullopt;
-  // Plain digits are read exactly (a double would round seeds above 2^53).
-  long long exact = 0;
-  const char* first = text->data();
-  const char* last = first + text->size();
-  if (first != last && *first == '+' && last - first > 1 && first[1] != '-')
-    ++first;
-  const auto [end, error] = std::from_chars(first, last, exact);
-  if (!text->empty() && end == last && error == std::errc())
-    return exact;
-  if (end == last && error == std::errc::result_out_of_range)
-    throw InvalidArgument("--" + name + ": '" + *text + "' is too large a whole number");
-  throw InvalidArgument("--" + name + ": expected a whole number, found '" + *text + "'");
+  return parseWholeNumber(*text, "--" + name);
 }
 
 ParsedArgs parseArguments(const Command& command, const std::vector<std::string>& args) {
@@ -101,6 +105,8 @@ ParsedArgs parseArguments(const Command& command, const std::vector<std::string>
     if (option->value_name.empty()) {
       if (inline_value)
         throw InvalidArgument("option '--" + name + "' takes no value");
+      if (std::find(parsed.flags.begin(), parsed.flags.end(), name) != parsed.flags.end())
+        throw InvalidArgument("option '--" + name + "' is given twice; give it once");
       parsed.flags.push_back(name);
       continue;
     }
@@ -108,6 +114,14 @@ ParsedArgs parseArguments(const Command& command, const std::vector<std::string>
     if (inline_value) {
       value = *inline_value;
     } else if (i + 1 < args.size()) {
+      // "--out --json": the value is missing, not a folder named --json (--out=--json is one).
+      const std::string& next = args[i + 1];
+      if (next.size() > 2 && next.compare(0, 2, "--") == 0 &&
+          findOption(command, next.substr(2, next.find('=') - 2)) != nullptr) {
+        throw InvalidArgument("option '--" + name + "' needs a value " + option->value_name +
+                              ", found the option '" + next + "' (--" + name + "=" + next +
+                              " gives it that value)");
+      }
       value = args[++i];
     } else {
       throw InvalidArgument("option '--" + name + "' needs a value " + option->value_name);

@@ -52,6 +52,10 @@ class ParsedArgs {
   std::optional<long long> integer(const std::string& name) const;
 };
 
+/// `text` as a whole number, read exactly as ParsedArgs::integer reads an option's value;
+/// throws InvalidArgument naming `option` ("--threads").
+long long parseWholeNumber(const std::string& text, const std::string& option);
+
 /// A subcommand of `pvgrid`.
 struct Command {
   /// Name as typed ("info").

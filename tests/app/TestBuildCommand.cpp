@@ -1,6 +1,7 @@
 #include <QtTest>
 
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -196,6 +197,30 @@ class TestBuildCommand : public QObject {
     const Run twice = runPvgrid({"build", cloud, "--out", dir + "/a.pvg", "--out", dir + "/b.pvg"});
     QCOMPARE(twice.err, QString("pvgrid: error: option '--out' is given twice ('" + dir +
                                 "/a.pvg', '" + dir + "/b.pvg'); give it once\n"));
+    const Run flag_twice = runPvgrid({"info", cloud, "--json", "--json"});
+    QCOMPARE(flag_twice.err,
+             QString("pvgrid: error: option '--json' is given twice; give it once\n"));
+    // An option where a value belongs: the value is missing (no file named "--json").
+    const Run swallowed = runPvgrid({"build", cloud, "--out", "--json"});
+    QCOMPARE(swallowed.err, QString("pvgrid: error: option '--out' needs a value MAP, found "
+                                    "the option '--json' (--out=--json gives it that value)\n"));
+    QVERIFY(!QFileInfo::exists("--json"));
+    // bench's whole numbers: exact, in range before they are narrowed.
+    const struct {
+      QStringList args;
+      QString message;
+    } bench_cases[] = {
+        {{"--runs", "4294967298"}, "--runs: expected 1 to 100000, found '4294967298'"},
+        {{"--octomap-runs", "-1"}, "--octomap-runs: expected 0 to 100000, found '-1'"},
+        {{"--threads", "1.0"}, "--threads: expected a whole number, found '1.0'"},
+        {{"--threads", "1,0"}, "--threads: expected whole numbers 1 to 256, found '0'"},
+    };
+    for (const auto& c : bench_cases) {
+      const Run run = runPvgrid(
+          QStringList{"bench", cloud, "--against", "octomap", "--resolution", "0.2"} + c.args);
+      QCOMPARE(run.exit_code, 1);
+      QCOMPARE(run.err, "pvgrid: error: " + c.message + "\n");
+    }
     const Run none = runPvgrid({"register", cloud});
     QCOMPARE(none.err, QString("pvgrid: error: pvgrid register takes SOURCE TARGET, found '" +
                                cloud + "' (see pvgrid register --help)\n"));
