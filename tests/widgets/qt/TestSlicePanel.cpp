@@ -267,6 +267,29 @@ class TestSlicePanel : public QObject {
     }
   }
 
+  void axesAlwaysShowAtLeastTwoTicks() {
+    // About two ticks asked for over 8 m (-4..4): the round step 5 leaves only 0, so the step
+    // falls to 2 (the slice view of a small dock).
+    double step = 0.0;
+    QCOMPARE(axisTickValues(-4.0, 4.0, 2, &step), (std::vector<double>{-4.0, -2.0, 0.0, 2.0, 4.0}));
+    QCOMPARE(step, 2.0);
+    QCOMPARE(axisTickValues(0.0, 8.0, 2), (std::vector<double>{0.0, 5.0}));
+    QCOMPARE(axisTickValues(-0.3, 4.1, 2), (std::vector<double>{0.0, 2.0, 4.0}));
+    QCOMPARE(axisTickValues(0.0, 25.8, 4), (std::vector<double>{0.0, 10.0, 20.0}));
+    // 7 cm: the round step 0.05 leaves 0.15 alone, 0.02 gives 0.12, 0.14, 0.16, 0.18.
+    const std::vector<double> small = axisTickValues(0.12, 0.19, 3, &step);
+    QCOMPARE(small.size(), std::size_t(4));
+    QVERIFY(std::abs(small.front() - 0.12) < 1e-12 && std::abs(step - 0.02) < 1e-12);
+    for (double lo = -7.0; lo < 3.0; lo += 0.37) {
+      for (double extent = 0.05; extent < 40.0; extent *= 1.7) {
+        for (const int count : {2, 3, 5}) {
+          const std::vector<double> v = axisTickValues(lo, lo + extent, count);
+          QVERIFY2(v.size() >= 2, qPrintable(QString("%1 + %2").arg(lo).arg(extent)));
+          QVERIFY(v.front() >= lo - 1e-9 && v.back() <= lo + extent + 1e-9);
+        }
+      }
+    }
+  }
   void readoutFollowsTheMouse() {
     const SliceImage& slice = *panel_->currentSlice();
     const auto [known, unknown] = knownAndUnknown(slice);

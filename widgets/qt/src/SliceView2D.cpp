@@ -61,20 +61,42 @@ QString tickText(double value, double step) {
   return QString::number(std::abs(value) < 0.5 * step * 1e-6 ? 0.0 : value, 'f', decimals);
 }
 
+/// The next smaller round step: 5 -> 2 -> 1 -> 0.5 times the same power of ten.
+double smallerTickStep(double step) {
+  const double decade = std::pow(10.0, std::floor(std::log10(step) + 1e-9));
+  const double m = step / decade;
+  return m > 3.0 ? 2.0 * decade : (m > 1.5 ? decade : 0.5 * decade);
+}
+
 /// Tick positions t (metres from the image's edge) and texts along an axis of `length`.
 std::vector<std::pair<double, QString>> ticks(const AxisLabel& label, double length, int count) {
   const double a = label.start;
   const double b = label.start + label.sign * length;
-  const double lo = std::min(a, b);
-  const double hi = std::max(a, b);
-  const double step = tickStep(hi - lo, count);
+  double step = 0.0;
+  const std::vector<double> values = axisTickValues(std::min(a, b), std::max(a, b), count, &step);
   std::vector<std::pair<double, QString>> out;
-  for (double v = std::ceil(lo / step - 1e-9) * step; v <= hi + 1e-9 * step; v += step)
+  for (const double v : values)
     out.emplace_back((v - label.start) * label.sign, tickText(v, step));
   return out;
 }
 
 }  // namespace
+
+std::vector<double> axisTickValues(double lo, double hi, int count, double* step_out) {
+  double step = tickStep(hi - lo, count);
+  std::vector<double> values;
+  for (int tries = 0; tries < 8; ++tries) {
+    values.clear();
+    for (double k = std::ceil(lo / step - 1e-9); k * step <= hi + 1e-9 * step; k += 1.0)
+      values.push_back(k * step);
+    if (values.size() >= 2 || !(hi > lo))
+      break;
+    step = smallerTickStep(step);
+  }
+  if (step_out)
+    *step_out = step;
+  return values;
+}
 
 std::vector<double> colorBarTicks(double bar_height, double label_height) {
   // Labels at least a line and a bit apart: quarters, halves, or the two ends.

@@ -26,6 +26,12 @@ namespace pvgrid::widgets {
 /// pixels high: 0, 0.25, ..., 1 when they fit without overlapping, else 0, 0.5, 1, else 0 and 1.
 std::vector<double> colorBarTicks(double bar_height, double label_height);
 
+/// The values labelled along an axis from `lo` to `hi` (metres): multiples of a round step (1, 2
+/// or 5 times a power of ten) giving about `count` ticks, and at least two ticks (a smaller step
+/// when the round one leaves one or none in the range, as on a small slice image), together with
+/// that step.
+std::vector<double> axisTickValues(double lo, double hi, int count, double* step = nullptr);
+
 /// Draws one SliceImage, aspect ratio kept (square pixels).
 class SliceView2D : public QWidget {
   Q_OBJECT
