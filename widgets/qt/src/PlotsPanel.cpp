@@ -60,7 +60,9 @@ PlotsPanel::PlotsPanel(WorkbenchSession& session, QWidget* parent)
   layout->setContentsMargins(2, 2, 2, 2);
   layout->addWidget(tabs_);
 
-  Plot& runtime = makePlot(Chart::Runtime, tr("Runtime"), tr("Runtime per step"), tr("time [ms]"));
+  // The value axes' titles are units only (the legend names the series): the plots are often a
+  // hundred pixels tall in their dock, where a longer vertical title is cut to "translati...".
+  Plot& runtime = makePlot(Chart::Runtime, tr("Runtime"), tr("Runtime per step"), tr("ms"));
   bars_ = new QStackedBarSeries(runtime.chart);
   for (const QString& part : {tr("conversion"), tr("matching"), tr("fusion"), tr("integration"),
                               tr("gradient"), tr("target")}) {
@@ -85,20 +87,20 @@ PlotsPanel::PlotsPanel(WorkbenchSession& session, QWidget* parent)
   runtime.marker->attachAxis(runtime.x);
   runtime.marker->attachAxis(runtime.y);
 
-  Plot& pose = makePlot(Chart::PoseError, tr("Pose error"), tr("Pose error against ground truth"),
-                        tr("translation [mm]"));
+  Plot& pose =
+      makePlot(Chart::PoseError, tr("Pose error"), tr("Pose error against ground truth"), tr("mm"));
   rotation_axis_ = new QValueAxis(pose.chart);
-  rotation_axis_->setTitleText(tr("rotation [deg] (dashed)"));
+  rotation_axis_->setTitleText(tr("deg (- -)"));
   pose.chart->addAxis(rotation_axis_, Qt::AlignRight);
 
   Plot& accuracy = makePlot(Chart::Accuracy, tr("Accuracy"),
-                            tr("Accuracy of the map after each step"), tr("F1, precision, recall"));
+                            tr("Accuracy of the map after each step"), tr("score"));
   f1_ = addLine(accuracy, tr("F1"), accuracy.y);
   precision_ = addLine(accuracy, tr("precision"), accuracy.y);
   recall_ = addLine(accuracy, tr("recall"), accuracy.y);
 
-  Plot& compression = makePlot(Chart::Compression, tr("Compression"), tr("Compression of the map"),
-                               tr("log10 ratio"));
+  Plot& compression =
+      makePlot(Chart::Compression, tr("Compression"), tr("Compression of the map"), tr("log10"));
   compression_ = addLine(compression, kCompressionName, compression.y);
 
   connect(&session_, &WorkbenchSession::datasetChanged, this, &PlotsPanel::clear);
