@@ -248,8 +248,10 @@ void MainWindow::refreshStatus() {
   const int n = session_->stepCount();
   status_step_->setText(n ? tr("step %1 of steps 0-%2").arg(session_->currentStep()).arg(n - 1)
                           : tr("nothing open: File > Open, or drop a dataset here"));
-  status_points_->setText(n ? tr("%1 points in this stop, %2 cells shown")
-                                  .arg(views_->cloudView().pointCount())
+  const std::size_t points = views_->cloudView().pointCount();
+  status_points_->setText(n ? (points == 1
+                                   ? tr("1 point in this stop, %1 cells shown")
+                                   : tr("%1 points in this stop, %2 cells shown").arg(points))
                                   .arg(views_->shownCellCount())
                             : QString());
 }

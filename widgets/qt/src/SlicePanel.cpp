@@ -222,7 +222,7 @@ bool SlicePanel::waitForSlice(int timeout_ms) {
 
 void SlicePanel::followMap() {
   const std::shared_ptr<const VoxelGrid> map = session_.currentMap();
-  if (map == map_)
+  if (map == map_ && map_)
     return;
   map_ = map;
   if (!map_) {
