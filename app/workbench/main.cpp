@@ -10,6 +10,7 @@
 #include <QFileInfo>
 #include <QIcon>
 #include <QSettings>
+#include <QSize>
 #include <QTemporaryDir>
 #include <QTimer>
 
@@ -124,6 +125,7 @@ int main(int argc, char** argv) {
   parser.process(*app);  // --help and --version print and exit here
 
   pvgrid::workbench::MainWindow window;
+  QSize requested_size;
   if (parser.isSet(size)) {
     int w = 0;
     int h = 0;
@@ -133,6 +135,7 @@ int main(int argc, char** argv) {
       fail(QString("--size: ") + e.what());
     }
     window.resize(w, h);
+    requested_size = QSize(w, h);
   }
   if (parser.isSet(screenshot)) {
     // Checked before the (long) registration: only PNG is written, into an existing folder.
@@ -208,6 +211,14 @@ int main(int argc, char** argv) {
   if (inputs.size() > 1)
     fail("give at most one INPUT");
   window.show();
+  if (parser.isSet(size) &&
+      (window.width() > requested_size.width() || window.height() > requested_size.height())) {
+    // The docks' minimum sizes win over --size: say so rather than save another size silently.
+    std::fprintf(stderr,
+                 "pvgrid-workbench: note: --size %dx%d is below the window's minimum; it is "
+                 "%dx%d\n",
+                 requested_size.width(), requested_size.height(), window.width(), window.height());
+  }
   if (!inputs.isEmpty()) {
     const QString error = pvgrid::widgets::OpenAction::openBlocking(window.session(), inputs[0]);
     if (!error.isEmpty()) {
