@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <optional>
 
 #include "PointCloudHeaders.h"
@@ -109,6 +110,11 @@ Cloud fromBlob(const pcl::PCLPointCloud2& blob, const std::string& path, const c
                             fieldValue(blob, *z, i));
     if (!p.allFinite())
       continue;  // organised clouds mark missing points with NaN
+    if (p.cwiseAbs().maxCoeff() > double(std::numeric_limits<float>::max())) {
+      throw ParseError(path, 0, 0, "coordinates within float range (+-3.4e38)",
+                       "point " + std::to_string(i) + " at a coordinate of " +
+                           std::to_string(p.cwiseAbs().maxCoeff()));
+    }
     const float value = intensity ? static_cast<float>(fieldValue(blob, *intensity, i)) : 0.0f;
     cloud.add(p.cast<float>(), origin, BeamKind::Hit, value, intensity != nullptr);
   }

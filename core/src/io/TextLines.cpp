@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <sstream>
 #include <system_error>
 
@@ -187,6 +188,14 @@ double TextLines::finiteNumber(const TextField& field, const std::string& what) 
   const double value = anyNumber(field, what);
   if (!std::isfinite(value))
     fail(field.column, "a finite number for " + what, describeText(field.text));
+  return value;
+}
+
+double TextLines::floatNumber(const TextField& field, const std::string& what) const {
+  const double value = finiteNumber(field, what);
+  if (std::abs(value) > double(std::numeric_limits<float>::max()))
+    fail(field.column, "a number within float range (+-3.4e38) for " + what,
+         describeText(field.text));
   return value;
 }
 

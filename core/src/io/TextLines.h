@@ -65,6 +65,8 @@ class TextLines {
 
   /// Parses `field` as a finite number; `what` names it in the error ("r12", "x").
   double finiteNumber(const TextField& field, const std::string& what) const;
+  /// finiteNumber within float range (|v| <= FLT_MAX): coordinates stored as floats.
+  double floatNumber(const TextField& field, const std::string& what) const;
   /// Parses `field` as a number that may be NaN or infinite.
   double anyNumber(const TextField& field, const std::string& what) const;
 

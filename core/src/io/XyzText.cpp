@@ -94,11 +94,11 @@ Cloud readXyzText(const std::string& path, const Eigen::Vector3f& origin) {
     if (fields.size() != layout.columns) {
       lines.failFieldCount(layout.columns, fields.size(), "the same number as the first point");
     }
-    const Eigen::Vector3f p(static_cast<float>(lines.finiteNumber(fields[layout.x], "x")),
-                            static_cast<float>(lines.finiteNumber(fields[layout.y], "y")),
-                            static_cast<float>(lines.finiteNumber(fields[layout.z], "z")));
+    const Eigen::Vector3f p(static_cast<float>(lines.floatNumber(fields[layout.x], "x")),
+                            static_cast<float>(lines.floatNumber(fields[layout.y], "y")),
+                            static_cast<float>(lines.floatNumber(fields[layout.z], "z")));
     if (layout.intensity) {
-      const auto value = lines.finiteNumber(fields[*layout.intensity], "intensity");
+      const auto value = lines.floatNumber(fields[*layout.intensity], "intensity");
       cloud.add(p, origin, BeamKind::Hit, static_cast<float>(value), true);
     } else {
       cloud.add(p, origin, BeamKind::Hit);

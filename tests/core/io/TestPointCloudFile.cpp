@@ -85,6 +85,17 @@ class TestPointCloudFile : public QObject {
     const std::string message = errorOf([&] { readPointCloud(path); });
     QVERIFY2(message.find("c.xyz:3: expected 3 fields") != std::string::npos, message.c_str());
   }
+  void coordinatesBeyondFloatRangeAreAnError() {
+    // Points are stored as floats: 1e39 would become inf and be written out as such.
+    const std::string dir = test::temporaryDirectory("cloud-float-range");
+    test::writeText(dir + "/c.xyz", "1 2 3\n4 1e39 6\n");
+    const std::string message = errorOf([&] { readPointCloud(dir + "/c.xyz"); });
+    QVERIFY2(message.find("c.xyz:2:3: expected a number within float range (+-3.4e38) for y, "
+                          "found '1e39'") != std::string::npos,
+             message.c_str());
+    test::writeText(dir + "/d.xyz", "1 2 3\n4 3e38 -3e38\n");  // within range: read
+    QCOMPARE(readPointCloud(dir + "/d.xyz").size(), std::size_t(2));
+  }
   void unknownExtensionIsAnError() {
     QVERIFY_EXCEPTION_THROWN(readPointCloud("/tmp/cloud.las"), ParseError);
     QVERIFY_EXCEPTION_THROWN(writePointCloud("/tmp/cloud.las", makeCloud(false)), InvalidArgument);
