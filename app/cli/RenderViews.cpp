@@ -30,9 +30,18 @@ std::string fixed(double value, int digits = 2) {
   return text;
 }
 
+/// `p` with two decimals, or as many more (up to six) as it needs: 0.50, 0.999.
+std::string probabilityText(double p) {
+  int digits = 2;
+  while (digits < 6 &&
+         std::abs(std::round(p * std::pow(10.0, digits)) - p * std::pow(10.0, digits)) > 1e-6)
+    ++digits;
+  return fixed(p, digits);
+}
+
 std::string rangeText(const ProbabilityRange& range) {
-  return std::string(range.min_exclusive ? "(" : "[") + fixed(range.min) + ", " + fixed(range.max) +
-         "]";
+  return std::string(range.min_exclusive ? "(" : "[") + probabilityText(range.min) + ", " +
+         probabilityText(range.max) + "]";
 }
 
 const VoxelGrid& mapOf(const ViewData& data, const char* view) {
@@ -87,6 +96,14 @@ SceneSpec cloudScene(const ViewData& data, const ViewOptions& options) {
     }
     merged->append(world, static_cast<int>(k));
   }
+  // Only hits are drawn: none left gives an error, not a blank picture.
+  if (std::none_of(merged->kinds.begin(), merged->kinds.end(),
+                   [](BeamKind kind) { return kind == BeamKind::Hit; })) {
+    throw InvalidArgument("the cloud view is empty: no hit in " + data.subject +
+                          (options.clip_z
+                               ? " at or below z = " + fixed(*options.clip_z) + " m (--clip-z)"
+                               : std::string(" (only no-return beams)")));
+  }
   CloudLayer layer;
   layer.cloud = merged;
   layer.color_map = mapOr(options);
@@ -125,10 +142,37 @@ std::string planeText(const ViewOptions& options, const SliceImage& slice) {
          fixed(n.x()) + ", " + fixed(n.y()) + ", " + fixed(n.z()) + ")";
 }
 
+/// The slice of sliceOf, or an error naming the plane and the map's bounds when it misses them.
+std::shared_ptr<SliceImage> sliceOrError(const VoxelGrid& grid, const ViewOptions& options) {
+  std::shared_ptr<SliceImage> slice = sliceOf(grid, options);
+  if (slice->isEmpty()) {
+    const Aabb box = metricBoundsOf(grid.bounds(), grid.resolution());
+    std::ostringstream text;
+    text << "--slice: the plane " << planeText(options, *slice) << " misses the map";
+    if (box.isEmpty()) {
+      text << ", which has no observed cell";
+    } else {
+      text << ", whose bounds are x " << box.min.x() << ".." << box.max.x() << ", y " << box.min.y()
+           << ".." << box.max.y() << ", z " << box.min.z() << ".." << box.max.z() << " m";
+    }
+    throw InvalidArgument(text.str());
+  }
+  return slice;
+}
+
 SceneSpec voxelScene(const ViewData& data, const ViewOptions& options) {
   VoxelLayer layer;
   layer.grid = data.map;
-  mapOf(data, "voxels");
+  const VoxelGrid& grid = mapOf(data, "voxels");
+  // A range and height cut that select no cell give an error, not a blank picture.
+  if (selectCells(grid, options.threshold, options.clip_z).empty()) {
+    std::string text =
+        "the voxels view is empty: no cell with p in " + rangeText(options.threshold);
+    if (options.clip_z)
+      text += " at or below z = " + fixed(*options.clip_z) + " m (--clip-z)";
+    throw InvalidArgument(text + "; the map's observed p lie in " +
+                          observedRangeText(probabilityHistogram(grid, HistogramOptions{1})));
+  }
   layer.range = options.threshold;
   layer.color_map = mapOr(options);
   layer.max_z = options.clip_z;
@@ -136,7 +180,7 @@ SceneSpec voxelScene(const ViewData& data, const ViewOptions& options) {
   scene.voxels.push_back(layer);
   if (options.slice) {
     SliceLayer slice;
-    slice.slice = sliceOf(*data.map, options);
+    slice.slice = sliceOrError(*data.map, options);
     slice.color_map = layer.color_map;
     scene.slices.push_back(slice);
   }
@@ -147,16 +191,7 @@ SceneSpec voxelScene(const ViewData& data, const ViewOptions& options) {
 SceneSpec sliceScene(const ViewData& data, const ViewOptions& options) {
   const VoxelGrid& grid = mapOf(data, "slice");
   SliceLayer layer;
-  layer.slice = sliceOf(grid, options);
-  if (layer.slice->isEmpty()) {
-    const Aabb box = metricBoundsOf(grid.bounds(), grid.resolution());
-    std::ostringstream text;
-    text << "--slice: the plane " << planeText(options, *layer.slice)
-         << " misses the map, whose bounds are x " << box.min.x() << ".." << box.max.x() << ", y "
-         << box.min.y() << ".." << box.max.y() << ", z " << box.min.z() << ".." << box.max.z()
-         << " m";
-    throw InvalidArgument(text.str());
-  }
+  layer.slice = sliceOrError(grid, options);
   layer.color_map = mapOr(options);
   layer.unknown_transparent = false;
   SceneSpec scene;

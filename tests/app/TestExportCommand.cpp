@@ -295,6 +295,12 @@ class TestExportCommand : public QObject {
         {{"--slice", "1,2,3:0,0,1,"}, "--slice normal: expected a comma-separated list"},
         {{"--resolution", "0.5"}, "--resolution applies to datasets"},
         {{"--size", "64x64", "--size", "80x80"}, "option '--size' is given twice"},
+        // A threshold, a height cut or a slice with the voxels that leave nothing to draw.
+        {{"--view", "voxels", "--threshold", "0.999:1"},
+         "the voxels view is empty: no cell with p in [0.999, 1.00]; the map's observed p lie in"},
+        {{"--view", "voxels", "--clip-z", "-100"},
+         "no cell with p in (0.50, 1.00] at or below z = -100.00 m (--clip-z)"},
+        {{"--view", "voxels", "--slice", "1e9,0,0:1,0,0"}, "misses the map, whose bounds are"},
     };
     for (const auto& c : cases) {
       const CliRun run =
@@ -303,6 +309,16 @@ class TestExportCommand : public QObject {
       QVERIFY2(run.err.startsWith("pvgrid: error: ") && run.err.contains(c.message),
                qPrintable(c.args.join(' ') + " -> " + run.err));
     }
+    QVERIFY(!QFile::exists(dir_ + "/empty.png"));
+    // A cloud cut below all its hits.
+    const CliRun cut = runPvgrid(
+        {"render",
+         QString::fromStdString(pvgrid::test::sourcePath("sample_data/box-room/stop_00.csv")),
+         "--clip-z", "-100", "--out", dir_ + "/empty.png"});
+    QCOMPARE(cut.exit_code, 1);
+    QVERIFY2(
+        cut.err.contains("the cloud view is empty: no hit in 1 stop at or below z = -100.00 m"),
+        qPrintable(cut.err));
     QVERIFY(!QFile::exists(dir_ + "/empty.png"));
     // The keyword export takes selects the same cells in render.
     const CliRun occupied = runPvgrid(
