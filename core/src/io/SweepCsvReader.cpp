@@ -2,6 +2,7 @@
 #include <optional>
 #include <string>
 
+#include "TextFormat.h"
 #include "TextLines.h"
 #include "pvgrid/Error.h"
 #include "pvgrid/io/SweepCsv.h"
@@ -205,6 +206,13 @@ void fillTiming(const TextLines& lines, const SweepKeys& keys, Sweep& sweep,
                 std::size_t first_untilted_line) {
   sweep.t_initial = keys.t_initial.value_or(sweep.lines.front().time);
   sweep.t_final = keys.t_final.value_or(sweep.lines.back().time);
+  // The tilt of each beam is interpolated over [t_initial, t_final]: an empty or reversed
+  // interval given in the comments is an error, not another map.
+  if ((keys.t_initial || keys.t_final) && !(sweep.t_final > sweep.t_initial)) {
+    throw ParseError(
+        lines.path(), 0, 0, "'# t_final=' after '# t_initial=' (the sweep's timing)",
+        "t_initial=" + io::shortest(sweep.t_initial) + ", t_final=" + io::shortest(sweep.t_final));
+  }
   if (keys.tilt_start && keys.tilt_end) {
     sweep.phi_start = *keys.tilt_start;
     sweep.phi_end = *keys.tilt_end;

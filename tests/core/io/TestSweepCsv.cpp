@@ -192,6 +192,25 @@ class TestSweepCsv : public QObject {
     const std::string message = errorOf([&] { readSweepCsv(path, sensor); });
     QVERIFY2(message.find("t.csv:4:1: expected a time >=") != std::string::npos, message.c_str());
   }
+  void timingKeysMustGiveAForwardInterval() {
+    // The tilt is interpolated over [t_initial, t_final]: t_final=0 (or below t_initial) would
+    // give another map without a word.
+    const std::string dir = test::temporaryDirectory("sweep-timing-keys");
+    for (const char* keys : {"# t_final=0\n", "# t_initial=2\n# t_final=1\n", "# t_final=-1\n"}) {
+      test::writeText(dir + "/k.csv", std::string("# pvgrid-sweep 1\n# tilt_start=-0.5\n") +
+                                          "# tilt_end=0.5\n" + keys + "time,tilt,r0\n0,,1\n1,,2\n");
+      SensorModel sensor;
+      const std::string message = errorOf([&] { readSweepCsv(dir + "/k.csv", sensor); });
+      QVERIFY2(
+          message.find("k.csv: expected '# t_final=' after '# t_initial='") != std::string::npos,
+          message.c_str());
+    }
+    test::writeText(dir + "/ok.csv",
+                    "# pvgrid-sweep 1\n# t_initial=0\n# t_final=1.2\n# tilt_start=-0.5\n"
+                    "# tilt_end=0.5\ntime,tilt,r0\n0,,1\n1,,2\n");
+    SensorModel sensor;
+    QCOMPARE(readSweepCsv(dir + "/ok.csv", sensor).t_final, 1.2);
+  }
   void writerRejectsLinesOfTheWrongLength() {
     const std::string path = test::temporaryDirectory("sweep-shape") + "/s.csv";
     const SensorModel sensor;
