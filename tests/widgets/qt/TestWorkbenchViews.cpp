@@ -260,6 +260,27 @@ class TestWorkbenchViews : public QObject {
     QCOMPARE(method->currentText(), QString("point-to-point"));
   }
 
+  void registrationPanelShowsAMapFilesOwnOptionsOnly() {
+    // A map file stores its occupancy options but no pose filter or matching method: the
+    // read-only panel shows the map's resolution and no filter or method (not the defaults).
+    WorkbenchSession map_only;
+    RegistrationPanel panel(map_only);
+    map_only.setMap(session_->mapAfter(0), "map.pvg");
+    QApplication::processEvents();
+    int blank_boxes = 0;
+    for (QComboBox* box : panel.findChildren<QComboBox*>()) {
+      QVERIFY(!box->isEnabled());
+      if (box->findText("rbf") >= 0 || box->findText("gicp") >= 0) {
+        QCOMPARE(box->currentIndex(), -1);
+        ++blank_boxes;
+      }
+    }
+    QCOMPARE(blank_boxes, 2);
+    bool resolution_shown = false;
+    for (QDoubleSpinBox* box : panel.findChildren<QDoubleSpinBox*>())
+      resolution_shown = resolution_shown || box->value() == session_->mapAfter(0)->resolution();
+    QVERIFY(resolution_shown);
+  }
   void registrationPanelSetsTheFloorsAndTheMatchRange() {
     // As pvgrid build --odometry-floor, --measurement-floor and --match-max-range.
     RegistrationPanel panel(*session_);

@@ -188,6 +188,9 @@ void RegistrationPanel::refreshState() {
     clamp_min_->setValue(o.clamp_min);
     clamp_max_->setValue(o.clamp_max);
     tau_->setValue(o.tau);
+    // A map file stores no pose filter or matching method: show none rather than defaults.
+    filter_->setCurrentIndex(-1);
+    method_->setCurrentIndex(-1);
   }
   for (QWidget* field : std::initializer_list<QWidget*>{
            filter_, mode_, method_, resolution_, hit_, miss_, clamp_min_, clamp_max_, tau_,
