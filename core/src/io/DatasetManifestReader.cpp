@@ -86,7 +86,8 @@ Stop readStop(const io::JsonReader& r, const json& value, std::size_t k, const f
   if (!fs::is_regular_file(sweep_path, ec)) {
     throw FileError(sweep_path.string(), "open",
                     "the sweep file of " + key + " (\"" + stop.name + "\") named by '" +
-                        manifest.string() + "' does not exist");
+                        manifest.string() +
+                        (fs::exists(sweep_path, ec) ? "' is not a file" : "' does not exist"));
   }
   stop.source = sweep_path.string();
   SensorModel file_sensor = sensor;
@@ -122,7 +123,8 @@ Dataset readDatasetManifest(const std::string& path, Progress& progress) {
     std::error_code ec;
     if (!fs::is_regular_file(scene_path, ec)) {
       throw FileError(scene_path.string(), "open",
-                      "the scene file named by '" + manifest_name + "' does not exist");
+                      "the scene file named by '" + manifest_name +
+                          (fs::exists(scene_path, ec) ? "' is not a file" : "' does not exist"));
     }
     dataset.scene = readSceneJson(scene_path.string());
   }

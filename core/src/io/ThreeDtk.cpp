@@ -190,8 +190,13 @@ Dataset readThreeDtkFolder(const std::string& folder, Progress& progress) {
   std::vector<std::pair<int, fs::path>> scans;
   for (const auto& entry : fs::directory_iterator(folder, ec)) {
     const int n = scanNumber(entry.path());
-    if (n >= 0 && entry.is_regular_file())
-      scans.emplace_back(n, entry.path());
+    if (n < 0)
+      continue;
+    if (!entry.is_regular_file()) {
+      // A folder (or other non-file) named like a scan would silently drop a stop.
+      throw FileError(entry.path().string(), "read", "it is named like a scan but is not a file");
+    }
+    scans.emplace_back(n, entry.path());
   }
   if (scans.empty())
     throw FileError(folder, "read", "no scanNNN.3d files in the folder");
@@ -215,7 +220,9 @@ Dataset readThreeDtkFolder(const std::string& folder, Progress& progress) {
     const fs::path frames_file = fs::path(base) += ".frames";
     if (!fs::is_regular_file(pose_file, ec)) {
       throw FileError(pose_file.string(), "open",
-                      "every scanNNN.3d needs its scanNNN.pose (the odometry)");
+                      fs::exists(pose_file, ec)
+                          ? "it is not a file (every scanNNN.3d needs its scanNNN.pose file)"
+                          : "every scanNNN.3d needs its scanNNN.pose (the odometry)");
     }
     Stop stop;
     stop.name = base.filename().string();

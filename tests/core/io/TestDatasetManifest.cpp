@@ -180,6 +180,13 @@ class TestDatasetManifest : public QObject {
     QVERIFY2(message.find("gone.csv") != std::string::npos, message.c_str());
     QVERIFY2(message.find("dataset.json") != std::string::npos, message.c_str());
     QVERIFY2(message.find("stops[0] (\"first\")") != std::string::npos, message.c_str());
+    QVERIFY2(message.find("does not exist") != std::string::npos, message.c_str());
+    // A sweep that names a folder (".") is not a missing file.
+    test::writeText(folder + "/dataset.json",
+                    R"({"format": "pvgrid-dataset", "version": 1,
+                        "stops": [{"name": "first", "sweep": ".", "odometry": [0,0,0,0,0,0]}]})");
+    const std::string folder_message = errorOf([&] { readDatasetManifest(folder); });
+    QVERIFY2(folder_message.find("' is not a file") != std::string::npos, folder_message.c_str());
   }
   void syntaxErrorsGiveLineAndColumn() {
     const std::string folder = test::temporaryDirectory("manifest-syntax");

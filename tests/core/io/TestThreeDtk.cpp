@@ -1,5 +1,7 @@
 #include <QtTest>
 
+#include <filesystem>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -137,6 +139,25 @@ class TestThreeDtk : public QObject {
     const Cloud cloud = readThreeDtkScan(path, threeDtkSensor());
     QCOMPARE(cloud.size(), std::size_t(2));  // the 8.7 cm point is dropped
     QCOMPARE(cloud.points[1], Eigen::Vector3f(2.0f, 0.0f, -0.5f));
+  }
+  void aFolderNamedLikeAScanOrPoseIsAnError() {
+    // Skipping it would silently drop a stop; a .pose folder is not a missing .pose.
+    namespace fs = std::filesystem;
+    const std::string dir = test::temporaryDirectory("3dtk-folders");
+    test::writeText(dir + "/scan000.3d", "0 0 100\n0 -50 200\n");
+    test::writeText(dir + "/scan000.pose", "0 0 0\n0 0 0\n");
+    fs::create_directory(dir + "/scan001.3d");
+    std::string message = test::errorOf([&] { readThreeDtkFolder(dir); });
+    QVERIFY2(message.find("scan001.3d") != std::string::npos &&
+                 message.find("named like a scan but is not a file") != std::string::npos,
+             message.c_str());
+    fs::remove(dir + "/scan001.3d");
+    fs::remove(dir + "/scan000.pose");
+    fs::create_directory(dir + "/scan000.pose");
+    message = test::errorOf([&] { readThreeDtkFolder(dir); });
+    QVERIFY2(message.find("scan000.pose") != std::string::npos &&
+                 message.find("it is not a file") != std::string::npos,
+             message.c_str());
   }
 };
 
