@@ -138,30 +138,66 @@ PVGRID_WIDE_INLINE void setWideStepConstants(WideStepConstants& c) {
   c.pack_bytes = _mm512_set1_epi64(0x2020202020120900);
 }
 
-/// One step of OctoMap's loop in eight lanes: the axis whose t is smallest (ties as OctoMap
-/// breaks them) takes its increment and its step; the other axes are left as they are.
-PVGRID_WIDE_INLINE void wideStep(__m512d& tx, __m512d& ty, __m512d& tz, __m512d dx, __m512d dy,
-                                 __m512d dz, __m512i& key, const WideStepConstants& c) {
-  const __mmask8 x_before_y = _mm512_cmp_pd_mask(tx, ty, _CMP_LT_OQ);
-  const __mmask8 x_before_z = _mm512_cmp_pd_mask(tx, tz, _CMP_LT_OQ);
-  const __mmask8 y_before_z = _mm512_cmp_pd_mask(ty, tz, _CMP_LT_OQ);
-  const __mmask8 mx = _kand_mask8(x_before_y, x_before_z);
-  const __mmask8 my = _kandn_mask8(x_before_y, y_before_z);
-  const __mmask8 mz = _knot_mask8(_kor_mask8(mx, my));
-  tx = _mm512_mask_add_pd(tx, mx, tx, dx);
-  ty = _mm512_mask_add_pd(ty, my, ty, dy);
-  tz = _mm512_mask_add_pd(tz, mz, tz, dz);
-  key = _mm512_add_epi64(
-      key, _mm512_mask_blend_epi64(mx, _mm512_mask_blend_epi64(my, c.step_z, c.step_y), c.one));
-}
+/// The DDA state of eight lanes as both eight-lane loops keep it in registers: t and its
+/// increment per axis, the packed key and its mirror (NearLanes' form).
+struct WideDda {
+  __m512d tx, ty, tz, dx, dy, dz;
+  __m512i key, mirror;
 
-/// Stores the bit numbers of the lanes' cells (key ^ mirror, packed) in `bits`, the scratch
-/// word's bit for the lanes not in `mark`.
-PVGRID_WIDE_INLINE void storeWideBitNumbers(__m512i key, __m512i mirror, __mmask8 mark,
-                                            const WideStepConstants& c, std::int64_t* bits) {
-  const __m512i bit_number =
-      _mm512_multishift_epi64_epi8(c.pack_bytes, _mm512_xor_si512(key, mirror));
-  _mm512_store_si512(bits, _mm512_mask_blend_epi64(mark, c.scratch_bit, bit_number));
+  /// Zeros, so lanes without a ray step on defined values.
+  PVGRID_WIDE_INLINE void clear() {
+    tx = ty = tz = dx = dy = dz = _mm512_setzero_pd();
+    key = mirror = _mm512_setzero_si512();
+  }
+
+  /// The entries from `next` on of a queue with these fields (NearQueue, CountedNearQueue),
+  /// expanded into the lanes of `fill`.
+  template <class Queue>
+  PVGRID_WIDE_INLINE void expand(const Queue& queue, __mmask8 fill, std::size_t next) {
+    tx = _mm512_mask_expandloadu_pd(tx, fill, queue.tx.data() + next);
+    ty = _mm512_mask_expandloadu_pd(ty, fill, queue.ty.data() + next);
+    tz = _mm512_mask_expandloadu_pd(tz, fill, queue.tz.data() + next);
+    dx = _mm512_mask_expandloadu_pd(dx, fill, queue.dx.data() + next);
+    dy = _mm512_mask_expandloadu_pd(dy, fill, queue.dy.data() + next);
+    dz = _mm512_mask_expandloadu_pd(dz, fill, queue.dz.data() + next);
+    key = _mm512_mask_expandloadu_epi64(key, fill, queue.key.data() + next);
+    mirror = _mm512_mask_expandloadu_epi64(mirror, fill, queue.mirror.data() + next);
+  }
+
+  /// One step of OctoMap's loop in every lane: the axis whose t is smallest (ties as OctoMap
+  /// breaks them) takes its increment and its step; the other axes are left as they are.
+  PVGRID_WIDE_INLINE void step(const WideStepConstants& c) {
+    const __mmask8 x_before_y = _mm512_cmp_pd_mask(tx, ty, _CMP_LT_OQ);
+    const __mmask8 x_before_z = _mm512_cmp_pd_mask(tx, tz, _CMP_LT_OQ);
+    const __mmask8 y_before_z = _mm512_cmp_pd_mask(ty, tz, _CMP_LT_OQ);
+    const __mmask8 mx = _kand_mask8(x_before_y, x_before_z);
+    const __mmask8 my = _kandn_mask8(x_before_y, y_before_z);
+    const __mmask8 mz = _knot_mask8(_kor_mask8(mx, my));
+    tx = _mm512_mask_add_pd(tx, mx, tx, dx);
+    ty = _mm512_mask_add_pd(ty, my, ty, dy);
+    tz = _mm512_mask_add_pd(tz, mz, tz, dz);
+    key = _mm512_add_epi64(
+        key, _mm512_mask_blend_epi64(mx, _mm512_mask_blend_epi64(my, c.step_z, c.step_y), c.one));
+  }
+
+  /// Stores the bit numbers of the lanes' cells (key ^ mirror, packed) in `bits`, the scratch
+  /// word's bit for the lanes not in `mark`.
+  PVGRID_WIDE_INLINE void storeBitNumbers(__mmask8 mark, const WideStepConstants& c,
+                                          std::int64_t* bits) const {
+    const __m512i bit_number =
+        _mm512_multishift_epi64_epi8(c.pack_bytes, _mm512_xor_si512(key, mirror));
+    _mm512_store_si512(bits, _mm512_mask_blend_epi64(mark, c.scratch_bit, bit_number));
+  }
+};
+
+/// The lanes of `ended` that take the next rays of a queue of `size` rays whose next one is
+/// `next`: all of them, or as many as are left, in lane order.
+PVGRID_WIDE_INLINE __mmask8 lanesToFill(__mmask8 ended, std::size_t size, std::size_t next) {
+  const std::size_t wanted = std::size_t(__builtin_popcount(_cvtmask8_u32(ended)));
+  const std::size_t left_in_queue = size - next;
+  return wanted <= left_in_queue
+             ? ended
+             : _cvtu32_mask8(_pdep_u32((1u << left_in_queue) - 1u, _cvtmask8_u32(ended)));
 }
 
 /// The eight lanes of the AVX-512 near pass between two hand-ons: their rays, which of them
@@ -193,16 +229,17 @@ __attribute__((target("avx512f,avx512dq,avx512vbmi,bmi2"))) void runWideNearLane
   _mm512_store_si512(bit_numbers, c.scratch_bit);
 
   NearLanes<kWide>& lanes = state.lanes;
-  __m512d tx = _mm512_load_pd(lanes.tx);
-  __m512d ty = _mm512_load_pd(lanes.ty);
-  __m512d tz = _mm512_load_pd(lanes.tz);
-  __m512d dx = _mm512_load_pd(lanes.dx);
-  __m512d dy = _mm512_load_pd(lanes.dy);
-  __m512d dz = _mm512_load_pd(lanes.dz);
+  WideDda dda;
+  dda.tx = _mm512_load_pd(lanes.tx);
+  dda.ty = _mm512_load_pd(lanes.ty);
+  dda.tz = _mm512_load_pd(lanes.tz);
+  dda.dx = _mm512_load_pd(lanes.dx);
+  dda.dy = _mm512_load_pd(lanes.dy);
+  dda.dz = _mm512_load_pd(lanes.dz);
+  dda.key = _mm512_load_si512(lanes.key);
+  dda.mirror = _mm512_load_si512(lanes.mirror);
   __m512d length = _mm512_load_pd(lanes.length);
-  __m512i key = _mm512_load_si512(lanes.key);
   __m512i end = _mm512_load_si512(lanes.end);
-  __m512i mirror = _mm512_load_si512(lanes.mirror);
   __m512i ray = _mm512_load_si512(lanes.ray);
   __mmask8 active = state.active;
   __mmask8 ended = state.ended;
@@ -211,22 +248,10 @@ __attribute__((target("avx512f,avx512dq,avx512vbmi,bmi2"))) void runWideNearLane
   std::size_t visited = state.visited;
   for (;;) {
     // The ended lanes take the next rays of the queue, in lane order (as many as are left).
-    const std::size_t wanted = std::size_t(__builtin_popcount(_cvtmask8_u32(ended)));
-    const std::size_t left_in_queue = queue.size - next;
-    const __mmask8 fill =
-        wanted <= left_in_queue
-            ? ended
-            : _cvtu32_mask8(_pdep_u32((1u << left_in_queue) - 1u, _cvtmask8_u32(ended)));
-    tx = _mm512_mask_expandloadu_pd(tx, fill, queue.tx.data() + next);
-    ty = _mm512_mask_expandloadu_pd(ty, fill, queue.ty.data() + next);
-    tz = _mm512_mask_expandloadu_pd(tz, fill, queue.tz.data() + next);
-    dx = _mm512_mask_expandloadu_pd(dx, fill, queue.dx.data() + next);
-    dy = _mm512_mask_expandloadu_pd(dy, fill, queue.dy.data() + next);
-    dz = _mm512_mask_expandloadu_pd(dz, fill, queue.dz.data() + next);
+    const __mmask8 fill = lanesToFill(ended, queue.size, next);
+    dda.expand(queue, fill, next);
     length = _mm512_mask_expandloadu_pd(length, fill, queue.length.data() + next);
-    key = _mm512_mask_expandloadu_epi64(key, fill, queue.key.data() + next);
     end = _mm512_mask_expandloadu_epi64(end, fill, queue.end.data() + next);
-    mirror = _mm512_mask_expandloadu_epi64(mirror, fill, queue.mirror.data() + next);
     ray = _mm512_mask_expandloadu_epi64(ray, fill, queue.ray.data() + next);
     next += std::size_t(__builtin_popcount(_cvtmask8_u32(fill)));
     active = _kor_mask8(_kandn_mask8(ended, active), fill);
@@ -235,15 +260,16 @@ __attribute__((target("avx512f,avx512dq,avx512vbmi,bmi2"))) void runWideNearLane
 
     ended = 0;
     while (ended == 0) {
-      wideStep(tx, ty, tz, dx, dy, dz, key, c);
-      const __mmask8 done = _kor_mask8(
-          _mm512_cmp_pd_mask(_mm512_min_pd(_mm512_min_pd(tx, ty), tz), length, _CMP_GT_OQ),
-          _mm512_cmpeq_epi64_mask(key, end));
+      dda.step(c);
+      const __mmask8 done =
+          _kor_mask8(_mm512_cmp_pd_mask(_mm512_min_pd(_mm512_min_pd(dda.tx, dda.ty), dda.tz),
+                                        length, _CMP_GT_OQ),
+                     _mm512_cmpeq_epi64_mask(dda.key, end));
       visit = _kandn_mask8(done, active);
       visited += static_cast<std::size_t>(__builtin_popcount(_cvtmask8_u32(visit)));
-      const __mmask8 mark = _kand_mask8(visit, _mm512_testn_epi64_mask(key, guards));
+      const __mmask8 mark = _kand_mask8(visit, _mm512_testn_epi64_mask(dda.key, guards));
       markBitNumbers<kWide>(words, bit_numbers);
-      storeWideBitNumbers(key, mirror, mark, c, bit_numbers);
+      dda.storeBitNumbers(mark, c, bit_numbers);
       ended = _kandn_mask8(mark, active);
     }
     // A lane that stepped out of the cube visits the cell outside: it is handed on.
@@ -251,16 +277,16 @@ __attribute__((target("avx512f,avx512dq,avx512vbmi,bmi2"))) void runWideNearLane
       break;
   }
   markBitNumbers<kWide>(words, bit_numbers);
-  _mm512_store_pd(lanes.tx, tx);
-  _mm512_store_pd(lanes.ty, ty);
-  _mm512_store_pd(lanes.tz, tz);
-  _mm512_store_pd(lanes.dx, dx);
-  _mm512_store_pd(lanes.dy, dy);
-  _mm512_store_pd(lanes.dz, dz);
+  _mm512_store_pd(lanes.tx, dda.tx);
+  _mm512_store_pd(lanes.ty, dda.ty);
+  _mm512_store_pd(lanes.tz, dda.tz);
+  _mm512_store_pd(lanes.dx, dda.dx);
+  _mm512_store_pd(lanes.dy, dda.dy);
+  _mm512_store_pd(lanes.dz, dda.dz);
   _mm512_store_pd(lanes.length, length);
-  _mm512_store_si512(lanes.key, key);
+  _mm512_store_si512(lanes.key, dda.key);
   _mm512_store_si512(lanes.end, end);
-  _mm512_store_si512(lanes.mirror, mirror);
+  _mm512_store_si512(lanes.mirror, dda.mirror);
   _mm512_store_si512(lanes.ray, ray);
   state.active = active;
   state.ended = ended;
@@ -270,35 +296,24 @@ __attribute__((target("avx512f,avx512dq,avx512vbmi,bmi2"))) void runWideNearLane
 }
 
 /// Eight lanes of rays of known length (runCountedNearLanes): their DDA states, the cells each
-/// lane's ray has left, which lanes hold a ray and which have ended.
+/// lane's ray has left (`remaining`; `left` counts down within a run), which lanes hold a ray
+/// and which have ended.
 struct CountedGroup {
-  __m512d tx, ty, tz, dx, dy, dz;
-  __m512i key, mirror, remaining, left;
+  WideDda dda;
+  __m512i remaining, left;
   __mmask8 active = 0;
   __mmask8 ended = 0xff;
 
   /// Lanes without a ray: zeros, so they step on defined values (and mark the scratch word).
   PVGRID_WIDE_INLINE void clear() {
-    tx = ty = tz = dx = dy = dz = _mm512_setzero_pd();
-    key = mirror = remaining = left = _mm512_setzero_si512();
+    dda.clear();
+    remaining = left = _mm512_setzero_si512();
   }
 
   /// The ended lanes take the next rays of the queue from `next` (as many as are left).
   PVGRID_WIDE_INLINE void fill(const CountedNearQueue& queue, std::size_t& next) {
-    const std::size_t wanted = std::size_t(__builtin_popcount(_cvtmask8_u32(ended)));
-    const std::size_t left_in_queue = queue.size - next;
-    const __mmask8 fill =
-        wanted <= left_in_queue
-            ? ended
-            : _cvtu32_mask8(_pdep_u32((1u << left_in_queue) - 1u, _cvtmask8_u32(ended)));
-    tx = _mm512_mask_expandloadu_pd(tx, fill, queue.tx.data() + next);
-    ty = _mm512_mask_expandloadu_pd(ty, fill, queue.ty.data() + next);
-    tz = _mm512_mask_expandloadu_pd(tz, fill, queue.tz.data() + next);
-    dx = _mm512_mask_expandloadu_pd(dx, fill, queue.dx.data() + next);
-    dy = _mm512_mask_expandloadu_pd(dy, fill, queue.dy.data() + next);
-    dz = _mm512_mask_expandloadu_pd(dz, fill, queue.dz.data() + next);
-    key = _mm512_mask_expandloadu_epi64(key, fill, queue.key.data() + next);
-    mirror = _mm512_mask_expandloadu_epi64(mirror, fill, queue.mirror.data() + next);
+    const __mmask8 fill = lanesToFill(ended, queue.size, next);
+    dda.expand(queue, fill, next);
     remaining = _mm512_mask_expandloadu_epi64(remaining, fill, queue.remaining.data() + next);
     next += std::size_t(__builtin_popcount(_cvtmask8_u32(fill)));
     active = _kor_mask8(_kandn_mask8(ended, active), fill);
@@ -312,21 +327,23 @@ struct CountedGroup {
     ended = _kand_mask8(active, _mm512_cmple_epi64_mask(remaining, _mm512_setzero_si512()));
   }
 
-  /// One step of every lane; the bit numbers of the new cells go to `bits`.
+  /// One step of every lane; the bit numbers of the new cells go to `bits` (the scratch bit for
+  /// lanes whose rays have visited all their cells).
   PVGRID_WIDE_INLINE void step(const WideStepConstants& c, std::int64_t* bits) {
-    wideStep(tx, ty, tz, dx, dy, dz, key, c);
+    dda.step(c);
     const __mmask8 mark =
         _kand_mask8(active, _mm512_cmpgt_epi64_mask(left, _mm512_setzero_si512()));
     left = _mm512_sub_epi64(left, c.one);
-    storeWideBitNumbers(key, mirror, mark, c, bits);
+    dda.storeBitNumbers(mark, c, bits);
   }
 };
 
 /// The rays of known length (CountedNearQueue) in two groups of eight lanes, stepped together
-/// so that their dependency chains (compare, mask, masked add) overlap: each run of the loop
-/// lasts until the first of the lanes' rays has visited its last cell, so the steps need none
-/// of the end tests of runWideNearLanes (end cell, length, leaving the cube: a ray's cells lie
-/// between its first and end cells, in the cube). The steps themselves are runWideNearLanes'.
+/// so that their dependency chains (compare, mask, masked add) overlap. The length of each run
+/// of the loop is known when it starts (until the first of the lanes' rays has visited its last
+/// cell, and a slack beyond), so the steps need none of the end tests of runWideNearLanes (end
+/// cell, length, leaving the cube: a ray's cells lie between its first and end cells, in the
+/// cube). The steps themselves are runWideNearLanes'.
 __attribute__((target("avx512f,avx512dq,avx512vbmi,bmi2"))) void runCountedNearLanes(
     const CountedNearQueue& queue, std::uint64_t* const words) {
   WideStepConstants c;
@@ -375,9 +392,10 @@ __attribute__((target("avx512f,avx512dq,avx512vbmi,bmi2"))) void runCountedNearL
 
 /// The near pass in the eight lanes of AVX-512 registers, as traceNearInLanesAvx2 with the
 /// axis choice and the lane states in mask registers: the chosen axis' t and key are masked
-/// adds, so an axis not stepped is left as it is, as in OctoMap's loop. The lanes run in
-/// runWideNearLanes until a ray steps out of the cube (rare in a room), which is handed on here.
-/// The queue is LaneFeeder::startNearInLanesAvx512's.
+/// adds, so an axis not stepped is left as it is, as in OctoMap's loop. The rays of known length
+/// run first, without end tests (runCountedNearLanes); the others run in runWideNearLanes until
+/// a ray steps out of the cube (rare in a room), which is handed on here. The queues are
+/// LaneFeeder::startNearInLanesAvx512's.
 void traceNearInLanesAvx512(LaneFeeder& feeder) {
   runCountedNearLanes(feeder.countedQueue(), feeder.words());
   alignas(64) WideNearState state;
