@@ -18,6 +18,30 @@ namespace pvgrid::detail {
 // -Wmaybe-uninitialized reports at every use.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+namespace {
+
+/// Appends the lanes `lanes` of the DDA fields both near queues hold (NearQueue,
+/// CountedNearQueue) to `q`, in lane order, and returns where they start. The stores may write
+/// up to seven entries past the new end (the queue has a lane group of room).
+template <class Queue>
+__attribute__((always_inline, target("avx512f,avx512dq"))) inline std::size_t appendDdaFields(
+    Queue& q, __mmask8 lanes, const __m512d (&t_max)[3], const __m512d (&t_delta)[3],
+    const __m512i& key, const __m512i& mirror) {
+  const std::size_t at = q.size;
+  _mm512_storeu_pd(q.tx.data() + at, _mm512_maskz_compress_pd(lanes, t_max[0]));
+  _mm512_storeu_pd(q.ty.data() + at, _mm512_maskz_compress_pd(lanes, t_max[1]));
+  _mm512_storeu_pd(q.tz.data() + at, _mm512_maskz_compress_pd(lanes, t_max[2]));
+  _mm512_storeu_pd(q.dx.data() + at, _mm512_maskz_compress_pd(lanes, t_delta[0]));
+  _mm512_storeu_pd(q.dy.data() + at, _mm512_maskz_compress_pd(lanes, t_delta[1]));
+  _mm512_storeu_pd(q.dz.data() + at, _mm512_maskz_compress_pd(lanes, t_delta[2]));
+  _mm512_storeu_si512(q.key.data() + at, _mm512_maskz_compress_epi64(lanes, key));
+  _mm512_storeu_si512(q.mirror.data() + at, _mm512_maskz_compress_epi64(lanes, mirror));
+  q.size = at + std::size_t(__builtin_popcount(_cvtmask8_u32(lanes)));
+  return at;
+}
+
+}  // namespace
+
 __attribute__((target("avx512f,avx512dq"))) void LaneFeeder::startNearInLanesAvx512(
     const std::vector<TraceJob>& jobs) {
   constexpr int kWide = kMaxLanes;
@@ -207,39 +231,18 @@ __attribute__((target("avx512f,avx512dq"))) void LaneFeeder::startNearInLanesAvx
       words[u >> 6] |= std::uint64_t(1) << (u & 63);
     }
 
-    // Appended in lane order; the store may write up to seven entries past the new end (the
-    // queue has a lane group of room).
+    // Each queue takes its lanes in lane order (appendDdaFields), then its own fields.
     if (queued != 0) {
-      const std::size_t at = cq.size;
-      _mm512_storeu_pd(cq.tx.data() + at, _mm512_maskz_compress_pd(queued, t_max[0]));
-      _mm512_storeu_pd(cq.ty.data() + at, _mm512_maskz_compress_pd(queued, t_max[1]));
-      _mm512_storeu_pd(cq.tz.data() + at, _mm512_maskz_compress_pd(queued, t_max[2]));
-      _mm512_storeu_pd(cq.dx.data() + at, _mm512_maskz_compress_pd(queued, t_delta[0]));
-      _mm512_storeu_pd(cq.dy.data() + at, _mm512_maskz_compress_pd(queued, t_delta[1]));
-      _mm512_storeu_pd(cq.dz.data() + at, _mm512_maskz_compress_pd(queued, t_delta[2]));
-      _mm512_storeu_si512(cq.key.data() + at, _mm512_maskz_compress_epi64(queued, packed_key));
-      _mm512_storeu_si512(cq.mirror.data() + at,
-                          _mm512_maskz_compress_epi64(queued, packed_mirror));
+      const std::size_t at = appendDdaFields(cq, queued, t_max, t_delta, packed_key, packed_mirror);
       _mm512_storeu_si512(cq.remaining.data() + at, _mm512_maskz_compress_epi64(queued, remaining));
-      cq.size = at + std::size_t(__builtin_popcount(_cvtmask8_u32(queued)));
       cq.cells += counted_cells;
     }
     if (checked != 0) {
-      const std::size_t at = q.size;
-      _mm512_storeu_pd(q.tx.data() + at, _mm512_maskz_compress_pd(checked, t_max[0]));
-      _mm512_storeu_pd(q.ty.data() + at, _mm512_maskz_compress_pd(checked, t_max[1]));
-      _mm512_storeu_pd(q.tz.data() + at, _mm512_maskz_compress_pd(checked, t_max[2]));
-      _mm512_storeu_pd(q.dx.data() + at, _mm512_maskz_compress_pd(checked, t_delta[0]));
-      _mm512_storeu_pd(q.dy.data() + at, _mm512_maskz_compress_pd(checked, t_delta[1]));
-      _mm512_storeu_pd(q.dz.data() + at, _mm512_maskz_compress_pd(checked, t_delta[2]));
+      const std::size_t at = appendDdaFields(q, checked, t_max, t_delta, packed_key, packed_mirror);
       _mm512_storeu_pd(q.length.data() + at,
                        _mm512_maskz_compress_pd(checked, _mm512_cvtps_pd(length)));
-      _mm512_storeu_si512(q.key.data() + at, _mm512_maskz_compress_epi64(checked, packed_key));
       _mm512_storeu_si512(q.end.data() + at, _mm512_maskz_compress_epi64(checked, packed_end));
-      _mm512_storeu_si512(q.mirror.data() + at,
-                          _mm512_maskz_compress_epi64(checked, packed_mirror));
       _mm512_storeu_si512(q.ray.data() + at, _mm512_maskz_compress_epi64(checked, jobs_i));
-      q.size = at + std::size_t(__builtin_popcount(_cvtmask8_u32(checked)));
     }
   }
 }
