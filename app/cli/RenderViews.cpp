@@ -165,7 +165,7 @@ SceneSpec voxelScene(const ViewData& data, const ViewOptions& options) {
   layer.grid = data.map;
   const VoxelGrid& grid = mapOf(data, "voxels");
   // A range and height cut that select no cell give an error, not a blank picture.
-  if (selectCells(grid, options.threshold, options.clip_z).empty()) {
+  if (!anyCellSelected(grid, options.threshold, options.clip_z)) {
     std::string text =
         "the voxels view is empty: no cell with p in " + rangeText(options.threshold);
     if (options.clip_z)

@@ -162,6 +162,9 @@ class TestExport : public QObject {
     QCOMPARE(buildCellFaceMesh(grid, parseCellThreshold("occupied")).faceCount(), std::size_t(6));
     QCOMPARE(buildCellFaceMesh(grid, parseCellThreshold("0:1")).faceCount(), std::size_t(18));
     QCOMPARE(selectCells(grid, parseCellThreshold("0.25:0.5")).size(), std::size_t(2));
+    QVERIFY(anyCellSelected(grid, parseCellThreshold("0.25:0.5")));
+    QVERIFY(!anyCellSelected(grid, parseCellThreshold("0.9:1")));
+    QVERIFY(!anyCellSelected(grid, parseCellThreshold("0:1"), -1.0));  // all above z = -1 m
     QVERIFY(buildCellFaceMesh(grid, parseCellThreshold("0.9:1")).empty());
   }
   void badThresholdsAreRejected() {

@@ -71,20 +71,36 @@ std::string describeRange(const ProbabilityRange& range) {
          shortNumber(range.max) + "]";
 }
 
-std::vector<VoxelKey> selectCells(const VoxelGrid& grid, const ProbabilityRange& range,
-                                  std::optional<double> max_z) {
-  std::vector<VoxelKey> keys;
+namespace {
+
+/// Calls f(key) for every observed cell selectCells takes, in the grid's order.
+template <class F>
+void forEachSelectedCell(const VoxelGrid& grid, const ProbabilityRange& range,
+                         std::optional<double> max_z, F&& f) {
   const double tau = grid.options().tau;
   const std::int32_t top = max_z ? highestCellAtOrBelow(*max_z, grid.resolution())
                                  : std::numeric_limits<std::int32_t>::max();
   grid.forEachCell([&](const VoxelKey& key, float log_odds) {
-    if (key.z > top)
-      return;
-    if (range.contains(probabilityOf(log_odds, tau)))
-      keys.push_back(key);
+    if (key.z <= top && range.contains(probabilityOf(log_odds, tau)))
+      f(key);
   });
+}
+
+}  // namespace
+
+std::vector<VoxelKey> selectCells(const VoxelGrid& grid, const ProbabilityRange& range,
+                                  std::optional<double> max_z) {
+  std::vector<VoxelKey> keys;
+  forEachSelectedCell(grid, range, max_z, [&](const VoxelKey& key) { keys.push_back(key); });
   std::sort(keys.begin(), keys.end());
   return keys;
+}
+
+bool anyCellSelected(const VoxelGrid& grid, const ProbabilityRange& range,
+                     std::optional<double> max_z) {
+  bool any = false;
+  forEachSelectedCell(grid, range, max_z, [&](const VoxelKey&) { any = true; });
+  return any;
 }
 
 void writeCellsCsv(const VoxelGrid& grid, const std::vector<VoxelKey>& cells,

@@ -37,6 +37,10 @@ std::string describeRange(const ProbabilityRange& range);
 std::vector<VoxelKey> selectCells(const VoxelGrid& grid, const ProbabilityRange& range,
                                   std::optional<double> max_z = std::nullopt);
 
+/// True when selectCells would take at least one cell (without collecting and sorting them).
+bool anyCellSelected(const VoxelGrid& grid, const ProbabilityRange& range,
+                     std::optional<double> max_z = std::nullopt);
+
 /// A polygon mesh with the occupancy probability at every vertex. All faces have face_size
 /// vertices (3: triangles, 4: quads), wound counter-clockwise seen from outside.
 struct SurfaceMesh {
