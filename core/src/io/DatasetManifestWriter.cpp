@@ -26,15 +26,14 @@ std::string stopFileName(std::size_t k) {
 
 void checkDatasetWritable(const std::string& folder, std::size_t stops) {
   checkWritableFolder(folder);
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec))
+    return;  // created by writeDataset: nothing can be in the way
   std::vector<std::string> names = {"dataset.json", "scene.json"};
   for (std::size_t k = 0; k < stops; ++k)
     names.push_back(stopFileName(k));
-  std::error_code ec;
-  for (const std::string& name : names) {
-    const fs::path path = fs::path(folder) / name;
-    if (fs::is_directory(path, ec))
-      throw FileError(path.string(), "write", "it is a folder");
-  }
+  for (const std::string& name : names)
+    checkWritableFile((fs::path(folder) / name).string());
 }
 
 void writeDataset(const std::string& folder, const Dataset& dataset) {
