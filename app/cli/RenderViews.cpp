@@ -33,8 +33,8 @@ std::string fixed(double value, int digits = 2) {
 /// `p` with two decimals, or as many more (up to six) as it needs: 0.50, 0.999.
 std::string probabilityText(double p) {
   int digits = 2;
-  while (digits < 6 &&
-         std::abs(std::round(p * std::pow(10.0, digits)) - p * std::pow(10.0, digits)) > 1e-6)
+  for (double scaled = p * 100.0; digits < 6 && std::abs(std::round(scaled) - scaled) > 1e-6;
+       scaled *= 10.0)
     ++digits;
   return fixed(p, digits);
 }

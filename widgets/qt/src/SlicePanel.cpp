@@ -222,15 +222,19 @@ bool SlicePanel::waitForSlice(int timeout_ms) {
 
 void SlicePanel::followMap() {
   const std::shared_ptr<const VoxelGrid> map = session_.currentMap();
-  if (map == map_ && map_)
+  const QString no_map_note =
+      session_.stepCount() ? tr("no map yet for this step") : tr("no slice: open a map");
+  if (map == map_) {
+    if (!map_)
+      view_2d_.setNote(no_map_note);  // still none, but a dataset may have been opened
     return;
+  }
   map_ = map;
   if (!map_) {
     computer_->cancel();
     slice_.reset();
     view_2d_.setSlice(nullptr);
-    view_2d_.setNote(session_.stepCount() ? tr("no map yet for this step")
-                                          : tr("no slice: open a map"));
+    view_2d_.setNote(no_map_note);
     refreshOverlay();
     refreshControls();
     emit sliceChanged();
